@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Set-up, build and run the whole test suite (what CI runs).
+#   scripts/test.sh [BUILD_DIR] [extra cmake args...]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-$here/build}"
+"$here/scripts/setup.sh" "$@"
+ctest --test-dir "$build" --output-on-failure -j "${FULLBACK_JOBS:-$(nproc)}" --timeout 600

@@ -1,0 +1,18 @@
+# libfullback-sdk.so: the public face for plugin authors. Links nothing but the C++ runtime.
+add_library(fullback_sdk SHARED
+  src/params.cpp
+  src/types.cpp
+)
+add_library(Fullback::sdk ALIAS fullback_sdk)
+set_target_properties(fullback_sdk PROPERTIES
+  OUTPUT_NAME fullback-sdk
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_compile_definitions(fullback_sdk PRIVATE FULLBACK_SDK_BUILDING)
+target_include_directories(fullback_sdk PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(fullback_sdk PRIVATE fullback_warnings)
+target_compile_features(fullback_sdk PUBLIC cxx_std_20)

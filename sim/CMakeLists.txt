@@ -1,0 +1,2 @@
+# sim/: the built-in rcssserver-compatible simulator.
+fullback_add_child_dirs(${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,56 @@
+#include <fullback/sdk/params.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace fullback {
+namespace {
+
+TEST(ParamTable, ServerTableIsSortedAndHasTheV19Entries) {
+  const auto& t = server_param_table();
+  EXPECT_TRUE(std::is_sorted(t.begin(), t.end(), [](auto& a, auto& b) { return a.name < b.name; }));
+  EXPECT_EQ(std::count_if(t.begin(), t.end(), [](auto& e) { return e.since <= 18; }), 196);
+}
+
+TEST(ParamTable, SetsEveryKindFromWireText) {
+  ServerParams p;
+  EXPECT_EQ(set_param(p, "ball_decay", "0.93"), ParamSetResult::Ok);
+  EXPECT_DOUBLE_EQ(p.ball_decay, 0.93);
+  EXPECT_EQ(set_param(p, "half_time", "15"), ParamSetResult::Ok);
+  EXPECT_EQ(p.half_time, 15);
+  EXPECT_EQ(set_param(p, "synch_mode", "1"), ParamSetResult::Ok);
+  EXPECT_TRUE(p.synch_mode);
+  EXPECT_EQ(set_param(p, "game_log_dir", "\"/tmp/x\""), ParamSetResult::Ok);
+  EXPECT_EQ(p.game_log_dir, "/tmp/x");
+  EXPECT_EQ(set_param(p, "stopped_ball_vel", "5.8783e-18"), ParamSetResult::Ok);
+  EXPECT_NEAR(p.stopped_ball_vel, 5.8783e-18, 1e-25);
+}
+
+TEST(ParamTable, RejectsUnknownNamesAndBadValues) {
+  ServerParams p;
+  EXPECT_EQ(set_param(p, "no_such_param", "1"), ParamSetResult::UnknownName);
+  EXPECT_EQ(set_param(p, "half_time", "1.5"), ParamSetResult::BadValue);
+  EXPECT_EQ(set_param(p, "ball_decay", "fast"), ParamSetResult::BadValue);
+  EXPECT_EQ(set_param(p, "synch_mode", "2"), ParamSetResult::BadValue);
+  EXPECT_DOUBLE_EQ(p.ball_decay, 0.94);
+}
+
+TEST(ParamTable, PlayerTypeFieldsByWireName) {
+  PlayerType t;
+  EXPECT_EQ(set_param(t, "id", "3"), ParamSetResult::Ok);
+  EXPECT_EQ(set_param(t, "kickable_margin", "0.75"), ParamSetResult::Ok);
+  EXPECT_EQ(t.id, 3);
+  EXPECT_NEAR(t.kickable_area(), 0.3 + 0.085 + 0.75, 1e-12);
+  EXPECT_EQ(set_param(t, "bogus", "1"), ParamSetResult::UnknownName);
+}
+
+TEST(ParamFormat, PrintsLikeIostreamDefaults) {
+  EXPECT_EQ(format_param_value(125.0959), "125.096");
+  EXPECT_EQ(format_param_value(3.0), "3");
+  EXPECT_EQ(format_param_value(0.00125), "0.00125");
+  EXPECT_EQ(format_param_value(5.8783e-18), "5.8783e-18");
+}
+
+}  // namespace
+}  // namespace fullback
