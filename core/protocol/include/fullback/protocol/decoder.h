@@ -35,17 +35,24 @@ class Decoder {
   const FullstateMessage& fullstate() const { return fullstate_; }
   const ChangePlayerTypeMessage& change_player_type() const { return change_player_type_; }
   const ScoreMessage& score() const { return score_; }
+  const SeeGlobalMessage& see_global() const { return see_global_; }
   /// Last decoded (server_param ...), (player_param ...) and (player_type ...), applied onto
   /// the values held here (spec defaults until received).
   const ServerParams& server_params() const { return server_params_; }
   const PlayerParams& player_params() const { return player_params_; }
   const PlayerType& player_type() const { return player_type_; }
+  /// Every (player_type ...) received so far, by id (defaults until received).
+  const std::array<PlayerType, kMaxPlayerTypes>& player_types() const { return player_types_; }
 
   /// Why the last decode returned Malformed (or Unknown), e.g. "see: bad number 'x1' at byte 42".
   std::string_view last_error() const { return {error_.data(), error_size_}; }
   const DecodeStats& stats() const { return stats_; }
 
  private:
+  MessageType decode_body(std::string_view datagram);
+  /// Writes "<message>: <what> '<token>' at byte <offset>" into error_.
+  void set_error(std::string_view message, std::string_view what, std::string_view token, std::size_t offset);
+
   InitReply init_;
   Reply reply_;
   SeeMessage see_;
@@ -54,12 +61,15 @@ class Decoder {
   FullstateMessage fullstate_;
   ChangePlayerTypeMessage change_player_type_;
   ScoreMessage score_;
+  SeeGlobalMessage see_global_;
   ServerParams server_params_;
   PlayerParams player_params_;
   PlayerType player_type_;
+  std::array<PlayerType, kMaxPlayerTypes> player_types_{};
   std::array<char, 160> error_{};
   std::size_t error_size_ = 0;
   DecodeStats stats_;
+  PlayMode last_play_mode_ = PlayMode::BeforeKickOff;  ///< speeds up the fullstate pmode lookup
 };
 
 }  // namespace fullback::protocol

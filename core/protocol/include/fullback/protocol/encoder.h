@@ -29,12 +29,19 @@ struct CommandLimits {
 
 /// Encodes every command of a cycle, body command first, as one datagram body. A command
 /// that fails its range check makes the whole result !ok (nothing partial is meant to be sent).
+/// Order: body, leg dash, turn_neck, change_view, change_focus, pointto, attentionto, say
+/// (as helios-base sends them; say last because the unquoted form would swallow the rest).
 EncodeResult encode_commands(const CommandSet& cmds, const CommandLimits& limits, std::span<char> out);
+/// The same with "(done)" for synch mode, placed before say as helios-base does.
+EncodeResult encode_commands(const CommandSet& cmds, const CommandLimits& limits, std::span<char> out,
+                             bool with_done);
 
 // Connection-level commands.
 EncodeResult encode_init(std::string_view team, double version, bool goalie, std::span<char> out);
 EncodeResult encode_reconnect(std::string_view team, int unum, std::span<char> out);
 EncodeResult encode_coach_init(std::string_view team, double version, std::span<char> out);
+/// Trainer (offline coach): (init (version V)).
+EncodeResult encode_trainer_init(double version, std::span<char> out);
 EncodeResult encode_bye(std::span<char> out);
 EncodeResult encode_done(std::span<char> out);
 EncodeResult encode_synch_see(std::span<char> out);

@@ -149,6 +149,10 @@ struct HearMessage {
   std::string_view text;      ///< unquoted text, referee token, or the clang S-expression
   bool has_play_mode = false; ///< referee message that names a play mode
   PlayMode play_mode = PlayMode::BeforeKickOff;
+  /// Coach/trainer form (hear T (p "TEAM" UNUM [goalie]) "MSG"): the speaker's team name
+  /// (sender Unknown, since the decoder does not know which team is ours) and goalie mark.
+  std::string_view team;
+  bool goalie = false;
 };
 
 // ---- fullstate -----------------------------------------------------------------------
@@ -194,5 +198,28 @@ struct ChangePlayerTypeMessage {
 };
 
 struct ScoreMessage { int time = 0; int our = 0; int their = 0; };
+
+// ---- coach / trainer global view -------------------------------------------------------
+/// One player of (see_global ...): global, unmirrored coordinates (protocol.md §11).
+struct GlobalPlayer {
+  std::string_view team;      ///< team name as sent (without quotes)
+  int unum = 0;
+  bool goalie = false;
+  double x = 0, y = 0, vx = 0, vy = 0;
+  double body = 0;            ///< global body direction, degrees
+  double neck = 0;            ///< relative to body, degrees
+  bool pointing = false;
+  double point_dir = 0;       ///< global pointing direction, degrees
+  bool tackling = false, kicking = false, charged = false;
+  Card card = Card::None;
+};
+
+struct SeeGlobalMessage {
+  int time = 0;
+  bool has_ball = false;
+  double ball_x = 0, ball_y = 0, ball_vx = 0, ball_vy = 0;
+  std::array<GlobalPlayer, 22> players{};
+  int player_count = 0;
+};
 
 }  // namespace fullback::protocol

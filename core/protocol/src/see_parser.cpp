@@ -1,0 +1,228 @@
+// (see TIME OBJ...) for players, protocol 18/19 short names; the long names of old
+// protocols ((flag c), (goal r), (ball), (player T N), (line r)) are accepted too.
+#include "parsers.h"
+
+namespace fullback::protocol::detail {
+namespace {
+
+enum class ObjKind : std::uint8_t { Flag, Goal, CloseFlag, CloseGoal, Ball, CloseBall, Player, ClosePlayer, Line };
+
+bool is1(std::string_view s, char c) { return s.size() == 1 && s[0] == c; }
+
+/// Distance marker of the outer flags: "10".."50" -> 1..5 (max 5), else 0.
+int tens(std::string_view s, int max) {
+  if (s.size() != 2 || s[1] != '0') return 0;
+  const int v = s[0] - '0';
+  return v >= 1 && v <= max ? v : 0;
+}
+
+/// Landmark id from the words after "f" (protocol.md §6.1.2 order), or -1.
+int flag_id(const std::string_view* w, int n) {
+  if (n == 1) return is1(w[0], 'c') ? 0 : -1;
+  if (w[0].size() != 1) return -1;
+  const char a = w[0][0];
+  if (n == 2) {
+    if (w[1].size() != 1) return -1;
+    const char b = w[1][0];
+    switch (a) {
+      case 'c': return b == 't' ? 1 : b == 'b' ? 2 : -1;
+      case 'r': return b == 't' ? 3 : b == 'b' ? 4 : b == '0' ? 41 : -1;
+      case 'l': return b == 't' ? 5 : b == 'b' ? 6 : b == '0' ? 48 : -1;
+      case 't': return b == '0' ? 19 : -1;
+      case 'b': return b == '0' ? 30 : -1;
+      default: return -1;
+    }
+  }
+  if (n != 3 || w[1].size() != 1) return -1;
+  const char b = w[1][0];
+  if (a == 'g' || a == 'p') {
+    if (w[2].size() != 1) return -1;
+    const char c = w[2][0];
+    if (a == 'g') {
+      if (b == 'r') return c == 'b' ? 7 : c == 't' ? 9 : -1;
+      if (b == 'l') return c == 'b' ? 10 : c == 't' ? 12 : -1;
+      return -1;
+    }
+    const int base = b == 'r' ? 13 : b == 'l' ? 16 : -1;
+    if (base < 0) return -1;
+    return c == 'b' ? base : c == 'c' ? base + 1 : c == 't' ? base + 2 : -1;
+  }
+  switch (a) {
+    case 't': case 'b': {  // top / bottom touch-line flags, 10..50
+      const int k = tens(w[2], 5);
+      if (k == 0) return -1;
+      const int base = a == 't' ? 19 : 30;
+      return b == 'r' ? base + k : b == 'l' ? base + 5 + k : -1;
+    }
+    case 'r': case 'l': {  // behind the goal lines, 10..30
+      const int k = tens(w[2], 3);
+      if (k == 0) return -1;
+      const int base = a == 'r' ? 41 : 48;
+      return b == 't' ? base + k : b == 'b' ? base + 3 + k : -1;
+    }
+    default: return -1;
+  }
+}
+
+bool parse_line_id(std::string_view s, LineId& id) {
+  if (s.size() != 1) return false;
+  switch (s[0]) {
+    case 'l': id = LineId::Left; return true;
+    case 'r': id = LineId::Right; return true;
+    case 't': id = LineId::Top; return true;
+    case 'b': id = LineId::Bottom; return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+bool parse_see(SexpTokenizer& c, SeeMessage& m, ParseError& e) {
+  m.landmark_count = 0;
+  m.line_count = 0;
+  m.player_count = 0;
+  m.has_ball = false;
+  if (!c.integer(m.time)) return fail(c, e, "bad time");
+  while (!c.close()) {
+    if (!c.open()) return fail(c, e, "expected object");
+    if (!c.open()) return fail(c, e, "expected object name");
+    std::string_view kind;
+    if (!c.atom(kind)) return fail(c, e, "bad object name");
+    ObjKind k;
+    int landmark = kLandmarkUnknown;
+    LineId line = LineId::Left;
+    std::string_view team;
+    int unum = 0;
+    bool goalie = false;
+    if (kind == "f" || kind == "flag") {
+      std::string_view w[3];
+      int n = 0;
+      while (!c.close()) {
+        if (n == 3 || !c.atom(w[n])) return fail(c, e, "bad flag name");
+        ++n;
+      }
+      landmark = flag_id(w, n);
+      if (landmark < 0) return fail(c, e, "unknown flag");
+      k = ObjKind::Flag;
+    } else if (kind == "g" || kind == "goal") {
+      std::string_view side;
+      if (!c.atom(side)) return fail(c, e, "bad goal name");
+      if (is1(side, 'r')) landmark = 8;
+      else if (is1(side, 'l')) landmark = 11;
+      else return fail(c, e, "bad goal name");
+      if (!c.close()) return fail(c, e, "bad goal name");
+      k = ObjKind::Goal;
+    } else if (kind == "b" || kind == "ball") {
+      if (!c.close()) return fail(c, e, "bad ball name");
+      k = ObjKind::Ball;
+    } else if (kind == "p" || kind == "player") {
+      if (!c.close()) {
+        if (!c.text(team)) return fail(c, e, "bad player team");
+        if (!c.close()) {
+          if (!c.integer(unum) || unum < 0) return fail(c, e, "bad player number");
+          if (!c.close()) {
+            if (!c.keyword("goalie") || !c.close()) return fail(c, e, "bad player name");
+            goalie = true;
+          }
+        }
+      }
+      k = ObjKind::Player;
+    } else if (kind == "l" || kind == "line") {
+      std::string_view which;
+      if (!c.atom(which) || !parse_line_id(which, line) || !c.close()) return fail(c, e, "bad line name");
+      k = ObjKind::Line;
+    } else if (kind.size() == 1 && (kind[0] == 'F' || kind[0] == 'G' || kind[0] == 'B' || kind[0] == 'P')) {
+      if (!c.close()) return fail(c, e, "bad close object name");
+      k = kind[0] == 'F' ? ObjKind::CloseFlag : kind[0] == 'G' ? ObjKind::CloseGoal
+        : kind[0] == 'B' ? ObjKind::CloseBall : ObjKind::ClosePlayer;
+    } else {
+      return fail(c, e, "unknown object");
+    }
+
+    // Fields: numbers, then (players only) the t / k markers.
+    double v[8];
+    int n = 0;
+    while (n < 8 && c.number(v[n])) ++n;
+    bool tackling = false, kicking = false;
+    while (!c.close()) {
+      std::string_view flag;
+      if (!c.atom(flag) || flag.size() != 1 || (flag[0] != 't' && flag[0] != 'k') ||
+          (k != ObjKind::Player && k != ObjKind::ClosePlayer))
+        return fail(c, e, "bad object field");
+      (flag[0] == 't' ? tackling : kicking) = true;
+    }
+    if (n == 0) return fail(c, e, "object without fields");
+    // One number = direction only (low quality in old protocols).
+    const double dist = n >= 2 ? v[0] : 0;
+    const double dir = n >= 2 ? v[1] : v[0];
+
+    switch (k) {
+      case ObjKind::Flag: case ObjKind::Goal: case ObjKind::CloseFlag: case ObjKind::CloseGoal: {
+        if (n == 3 || n > 4) return fail(c, e, "bad landmark fields");
+        if (m.landmark_count == static_cast<int>(m.landmarks.size())) return fail(c, e, "too many landmarks");
+        SeenLandmark& l = m.landmarks[static_cast<std::size_t>(m.landmark_count++)];
+        l.id = static_cast<std::int8_t>(landmark);
+        l.close = k == ObjKind::CloseFlag || k == ObjKind::CloseGoal;
+        l.goal = k == ObjKind::Goal || k == ObjKind::CloseGoal;
+        l.dist = dist;
+        l.dir = dir;
+        l.has_change = n == 4;
+        l.dist_change = n == 4 ? v[2] : 0;
+        l.dir_change = n == 4 ? v[3] : 0;
+        break;
+      }
+      case ObjKind::Ball: case ObjKind::CloseBall: {
+        if (n == 3 || n > 4) return fail(c, e, "bad ball fields");
+        if (m.has_ball) return fail(c, e, "second ball");
+        m.has_ball = true;
+        SeenBall& b = m.ball;
+        b.close = k == ObjKind::CloseBall;
+        b.dist = dist;
+        b.dir = dir;
+        b.has_change = n == 4;
+        b.dist_change = n == 4 ? v[2] : 0;
+        b.dir_change = n == 4 ? v[3] : 0;
+        break;
+      }
+      case ObjKind::Player: case ObjKind::ClosePlayer: {
+        if (m.player_count == static_cast<int>(m.players.size())) return fail(c, e, "too many players");
+        // dist dir [distchg dirchg [body head]] [pointdir]: an odd count past the first two
+        // means the last number is the pointing direction.
+        int rest = n >= 2 ? n - 2 : 0;
+        const bool pointing = (rest & 1) != 0;
+        if (pointing) --rest;
+        if (rest > 4) return fail(c, e, "bad player fields");
+        SeenPlayer& p = m.players[static_cast<std::size_t>(m.player_count++)];
+        p.team = team;
+        p.unum = unum;
+        p.goalie = goalie;
+        p.close = k == ObjKind::ClosePlayer;
+        p.dist = dist;
+        p.dir = dir;
+        p.has_change = rest >= 2;
+        p.dist_change = rest >= 2 ? v[2] : 0;
+        p.dir_change = rest >= 2 ? v[3] : 0;
+        p.has_body = rest == 4;
+        p.body = rest == 4 ? v[4] : 0;
+        p.head = rest == 4 ? v[5] : 0;
+        p.pointing = pointing;
+        p.point_dir = pointing ? v[n - 1] : 0;
+        p.tackling = tackling;
+        p.kicking = kicking;
+        break;
+      }
+      case ObjKind::Line: {
+        if (n > 2) return fail(c, e, "bad line fields");
+        if (m.line_count == static_cast<int>(m.lines.size())) return fail(c, e, "too many lines");
+        SeenLine& l = m.lines[static_cast<std::size_t>(m.line_count++)];
+        l.id = line;
+        l.dist = dist;
+        l.dir = dir;
+        break;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace fullback::protocol::detail
