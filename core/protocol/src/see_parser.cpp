@@ -142,14 +142,21 @@ bool parse_see(SexpTokenizer& c, SeeMessage& m, ParseError& e) {
     // Fields: numbers, then (players only) the t / k markers.
     double v[8];
     int n = 0;
-    while (n < 8 && c.number(v[n])) ++n;
     bool tackling = false, kicking = false;
-    while (!c.close()) {
-      std::string_view flag;
-      if (!c.atom(flag) || flag.size() != 1 || (flag[0] != 't' && flag[0] != 'k') ||
-          (k != ObjKind::Player && k != ObjKind::ClosePlayer))
+    const bool player = k == ObjKind::Player || k == ObjKind::ClosePlayer;
+    while (true) {
+      const Token t = c.peek();
+      if (t.kind == TokenKind::Close) { c.next(); break; }
+      if (t.kind != TokenKind::Atom) return fail(c, e, "bad object field");
+      if (looks_numeric(t.text)) {
+        if (n == 8 || !parse_double(t.text, v[n])) return fail(c, e, "bad number");
+        ++n;
+      } else if (player && t.text.size() == 1 && (t.text[0] == 't' || t.text[0] == 'k')) {
+        (t.text[0] == 't' ? tackling : kicking) = true;
+      } else {
         return fail(c, e, "bad object field");
-      (flag[0] == 't' ? tackling : kicking) = true;
+      }
+      c.next();
     }
     if (n == 0) return fail(c, e, "object without fields");
     // One number = direction only (low quality in old protocols).
