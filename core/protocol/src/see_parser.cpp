@@ -145,18 +145,19 @@ bool parse_see(SexpTokenizer& c, SeeMessage& m, ParseError& e) {
     bool tackling = false, kicking = false;
     const bool player = k == ObjKind::Player || k == ObjKind::ClosePlayer;
     while (true) {
-      const Token t = c.peek();
-      if (t.kind == TokenKind::Close) { c.next(); break; }
-      if (t.kind != TokenKind::Atom) return fail(c, e, "bad object field");
-      if (looks_numeric(t.text)) {
-        if (n == 8 || !parse_double(t.text, v[n])) return fail(c, e, "bad number");
+      if (n < 8 && c.number(v[n])) {
         ++n;
-      } else if (player && t.text.size() == 1 && (t.text[0] == 't' || t.text[0] == 'k')) {
+        continue;
+      }
+      const Token t = c.peek();
+      if (t.kind == TokenKind::Close) { c.consume(t); break; }
+      if (t.kind != TokenKind::Atom) return fail(c, e, "bad object field");
+      if (player && t.text.size() == 1 && (t.text[0] == 't' || t.text[0] == 'k')) {
         (t.text[0] == 't' ? tackling : kicking) = true;
       } else {
-        return fail(c, e, "bad object field");
+        return fail(c, e, looks_numeric(t.text) ? "bad number" : "bad object field");
       }
-      c.next();
+      c.consume(t);
     }
     if (n == 0) return fail(c, e, "object without fields");
     // One number = direction only (low quality in old protocols).

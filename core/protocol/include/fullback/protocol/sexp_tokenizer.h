@@ -48,14 +48,13 @@ inline constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e
 constexpr std::uint8_t char_class(char c) { return kCharClass[static_cast<unsigned char>(c)]; }
 }  // namespace detail
 
-/// Parses a whole token as a finite double. Plain decimals with up to 15 significant digits
-/// take an exact fast path (integer mantissa divided by an exact power of ten: one correctly
-/// rounded IEEE operation, so the result equals std::from_chars); everything else
-/// (exponents, long mantissas) goes through std::from_chars. NaN/inf text is rejected.
-inline bool parse_double(std::string_view s, double& out) noexcept {
-  const char* p = s.data();
-  const char* const end = p + s.size();
-  if (p == end) return false;
+namespace detail {
+/// Exact fast path for decimal numbers: up to 15 significant digits and a decimal exponent
+/// within +-22, so mantissa and power of ten are both exact doubles and one multiplication
+/// or division gives the correctly rounded result (the same bits as std::from_chars).
+/// Returns the end of the number, or nullptr when the text needs the general path.
+inline const char* scan_decimal(const char* p, const char* end, double& out) noexcept {
+  if (p == end) return nullptr;
   bool neg = false;
   if (*p == '-') { neg = true; ++p; }
   std::uint64_t mant = 0;
@@ -63,7 +62,7 @@ inline bool parse_double(std::string_view s, double& out) noexcept {
   bool any = false;
   while (p != end && static_cast<unsigned>(*p - '0') < 10u) {
     mant = mant * 10 + static_cast<unsigned>(*p - '0');
-    if (mant != 0) ++digits;
+    digits += mant != 0;
     any = true;
     ++p;
   }
@@ -71,20 +70,45 @@ inline bool parse_double(std::string_view s, double& out) noexcept {
     ++p;
     while (p != end && static_cast<unsigned>(*p - '0') < 10u) {
       mant = mant * 10 + static_cast<unsigned>(*p - '0');
-      if (mant != 0) ++digits;
+      digits += mant != 0;
       ++frac;
       any = true;
       ++p;
     }
   }
-  if (p == end && any && digits <= 15 && frac <= 22) {
-    const double v = static_cast<double>(mant) / detail::kPow10[frac];
-    out = neg ? -v : v;
+  if (!any || digits > 15) return nullptr;
+  int exp10 = -frac;
+  if (p != end && (*p == 'e' || *p == 'E')) {
+    ++p;
+    bool eneg = false;
+    if (p != end && (*p == '-' || *p == '+')) { eneg = *p == '-'; ++p; }
+    int e = 0, edigits = 0;
+    while (p != end && static_cast<unsigned>(*p - '0') < 10u && edigits < 4) {
+      e = e * 10 + (*p - '0');
+      ++edigits;
+      ++p;
+    }
+    if (edigits == 0) return nullptr;
+    exp10 += eneg ? -e : e;
+  }
+  if (exp10 < -22 || exp10 > 22) return nullptr;
+  const double m = static_cast<double>(mant);
+  const double v = exp10 < 0 ? m / kPow10[-exp10] : m * kPow10[exp10];
+  out = neg ? -v : v;
+  return p;
+}
+}  // namespace detail
+
+/// Parses a whole token as a finite double: the exact fast path above, else std::from_chars.
+/// NaN/inf text and out-of-range values are rejected.
+inline bool parse_double(std::string_view s, double& out) noexcept {
+  const char* const end = s.data() + s.size();
+  double v = 0;
+  if (detail::scan_decimal(s.data(), end, v) == end) {
+    out = v;
     return true;
   }
-  // Slow path: exponent form or long mantissa. from_chars also accepts "nan"/"inf", which
-  // no server sends: reject anything non-finite.
-  double v = 0;
+  // from_chars also accepts "nan"/"inf", which no server sends: reject anything non-finite.
   const auto [ptr, ec] = std::from_chars(s.data(), end, v, std::chars_format::general);
   if (ec != std::errc{} || ptr != end || !std::isfinite(v)) return false;
   out = v;
@@ -138,6 +162,9 @@ class SexpTokenizer {
     advance(t);
     return t;
   }
+
+  /// Consumes a token obtained from peek() (no re-scan).
+  void consume(const Token& t) noexcept { advance(t); }
 
   /// Returns the next token without consuming it.
   Token peek() noexcept {
@@ -196,6 +223,12 @@ class SexpTokenizer {
 
   /// A finite number; leaves the cursor unchanged when the next token is not one.
   bool number(double& out) noexcept {
+    skip_space();
+    const char* q = detail::scan_decimal(p_, end_, out);
+    if (q != nullptr && (q == end_ || detail::char_class(*q) != detail::kAtomChar)) {
+      p_ = q;
+      return true;
+    }
     const char* save = p_;
     std::string_view a;
     if (atom(a) && parse_double(a, out)) return true;
@@ -204,6 +237,18 @@ class SexpTokenizer {
   }
 
   bool integer(int& out) noexcept {
+    skip_space();
+    // Fast path: up to 9 digits, then a delimiter.
+    const char* q = p_;
+    const bool neg = q != end_ && *q == '-';
+    q += neg;
+    int v = 0, n = 0;
+    while (q != end_ && static_cast<unsigned>(*q - '0') < 10u && n < 9) { v = v * 10 + (*q - '0'); ++q; ++n; }
+    if (n > 0 && (q == end_ || detail::char_class(*q) != detail::kAtomChar)) {
+      out = neg ? -v : v;
+      p_ = q;
+      return true;
+    }
     const char* save = p_;
     std::string_view a;
     if (atom(a) && parse_int(a, out)) return true;
