@@ -11,7 +11,9 @@ namespace fullback::protocol {
 namespace {
 
 TEST(SexpTokenizer, TokensWithQuotedParenthesesAndStrayWhitespace) {
-  const std::string in = std::string("  (say \t\"a (b) c\"\r\n x-1 )\0\0", 29);
+  static constexpr char raw[] = "  (say \t\"a (b) c\"\r\n x-1 )\0\0";
+  const std::string in(raw, sizeof raw - 1);  // keeps the two trailing NULs
+  ASSERT_EQ(in.size(), 27u);
   SexpTokenizer t(in);
   Token k = t.next();
   EXPECT_EQ(k.kind, TokenKind::Open);
