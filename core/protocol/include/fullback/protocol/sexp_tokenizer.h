@@ -49,7 +49,7 @@ constexpr std::uint8_t char_class(char c) { return kCharClass[static_cast<unsign
 }  // namespace detail
 
 namespace detail {
-/// Exact fast path for decimal numbers: up to 15 significant digits and a decimal exponent
+/// Exact fast path for decimal numbers: up to 15 digits and a decimal exponent
 /// within +-22, so mantissa and power of ten are both exact doubles and one multiplication
 /// or division gives the correctly rounded result (the same bits as std::from_chars).
 /// Returns the end of the number, or nullptr when the text needs the general path.
@@ -57,26 +57,26 @@ inline const char* scan_decimal(const char* p, const char* end, double& out) noe
   if (p == end) return nullptr;
   bool neg = false;
   if (*p == '-') { neg = true; ++p; }
+  // At most 15 digits in all (leading zeros included) keeps the mantissa below 2^53.
   std::uint64_t mant = 0;
-  int digits = 0, frac = 0;
-  bool any = false;
+  const char* const int_begin = p;
   while (p != end && static_cast<unsigned>(*p - '0') < 10u) {
     mant = mant * 10 + static_cast<unsigned>(*p - '0');
-    digits += mant != 0;
-    any = true;
     ++p;
   }
+  std::ptrdiff_t digits = p - int_begin;
+  int frac = 0;
   if (p != end && *p == '.') {
     ++p;
+    const char* const frac_begin = p;
     while (p != end && static_cast<unsigned>(*p - '0') < 10u) {
       mant = mant * 10 + static_cast<unsigned>(*p - '0');
-      digits += mant != 0;
-      ++frac;
-      any = true;
       ++p;
     }
+    frac = static_cast<int>(p - frac_begin < 100 ? p - frac_begin : 100);
+    digits += p - frac_begin;
   }
-  if (!any || digits > 15) return nullptr;
+  if (digits == 0 || digits > 15) return nullptr;
   int exp10 = -frac;
   if (p != end && (*p == 'e' || *p == 'E')) {
     ++p;
