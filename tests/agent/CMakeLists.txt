@@ -1,0 +1,14 @@
+add_executable(agent_test
+  builtin_behaviour_test.cpp
+  command_legalizer_test.cpp
+  command_tracker_test.cpp
+  decision_timing_test.cpp
+  player_options_test.cpp
+  run_summary_test.cpp
+)
+if(FULLBACK_AGENT_HAS_SESSION)
+  target_sources(agent_test PRIVATE loopback_test.cpp)
+  target_compile_definitions(agent_test PRIVATE FULLBACK_AGENT_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/agent")
+endif()
+target_link_libraries(agent_test PRIVATE fullback_agent fullback_warnings GTest::gtest_main)
+gtest_discover_tests(agent_test DISCOVERY_TIMEOUT 30)
