@@ -1,0 +1,24 @@
+# fullback_world: the noisy world model (see / sense_body / hear) and the fullstate world model.
+add_library(fullback_world STATIC
+  src/landmarks.cpp
+  src/distance_interval.cpp
+  src/self_localizer.cpp
+  src/object_filter.cpp
+  src/player_tracker.cpp
+  src/referee_tracker.cpp
+  src/derived_state.cpp
+  src/self_motion.cpp
+  src/world_model.cpp
+  src/fullstate_world_model.cpp
+)
+add_library(Fullback::world ALIAS fullback_world)
+set_target_properties(fullback_world PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(fullback_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(fullback_world PUBLIC fullback_sdk PRIVATE fullback_warnings)
+# Only the message structs are used; link the protocol library once it exists.
+if(TARGET fullback_protocol)
+  target_link_libraries(fullback_world PUBLIC fullback_protocol)
+else()
+  target_include_directories(fullback_world PUBLIC ${PROJECT_SOURCE_DIR}/core/protocol/include)
+endif()
+target_link_libraries(fullback_world PUBLIC Eigen3::Eigen)

@@ -1,0 +1,81 @@
+#pragma once
+// The noisy world model (WM): an estimate of the whole game built only from what a player
+// senses (see, sense_body, hear), in the own-team frame. Call order per cycle:
+//   update_sense_body (starts the cycle, dead-reckons with the commands sent last cycle),
+//   then update_see (if a see arrived), update_hear (any number), then prepare_decision.
+// Fixed-size state: nothing is allocated per cycle. No globals: one instance per player.
+#include <array>
+#include <string_view>
+
+#include <fullback/protocol/messages.h>
+#include <fullback/sdk/commands.h>
+#include <fullback/sdk/world_state.h>
+#include <fullback/world/object_filter.h>
+#include <fullback/world/player_tracker.h>
+#include <fullback/world/referee_tracker.h>
+#include <fullback/world/self_localizer.h>
+
+namespace fullback::world {
+
+class WorldModel {
+ public:
+  explicit WorldModel(const GameParams& params);  ///< params owned by the caller, outlive the WM
+
+  void set_identity(Side side, int unum, bool goalie, std::string_view our_team_name);
+  /// Starts a cycle: dead-reckons self, ball and players with the commands sent last cycle.
+  void update_sense_body(const protocol::SenseBodyMessage& sb, const CommandSet& last_sent);
+  void update_see(const protocol::SeeMessage& see);
+  void update_hear(const protocol::HearMessage& hear);        ///< play modes, goals, messages
+  void update_change_player_type(const protocol::ChangePlayerTypeMessage& m);
+  /// Derived fields: kickable, ball distance, tackle/catch probabilities, offside line,
+  /// player distances.
+  void prepare_decision();
+  const WorldState& state() const { return state_; }
+
+  /// Diagnostics of the last self localisation (landmarks used, estimated variances).
+  const SelfEstimate& last_localization() const { return last_loc_; }
+  int last_see_time() const { return last_see_time_; }
+
+ private:
+  void predict_ball(const protocol::SenseBodyMessage& sb, bool kicked, const CommandSet& last_sent);
+  void export_state();
+  PlayerMotion player_motion() const;
+  double self_decay() const;
+
+  const GameParams* params_;
+  WorldState state_;
+  int sign_ = 1;                 // +1 left, -1 right
+  bool have_sense_body_ = false;
+  int last_sb_time_ = -1;
+
+  // Self estimate (own-team frame).
+  Vec2 pos_;
+  double pos_var_ = 1e6;
+  bool have_pos_ = false;
+  double body_ = 0;
+  double neck_ = 0;
+  double face_var_ = 1e6;
+  bool have_face_ = false;
+  double speed_ = 0;             // last sense_body speed and direction (relative to head)
+  double speed_dir_ = 0;
+  Vec2 vel_;
+  int pos_count_ = kNeverSeen;
+  int body_count_ = kNeverSeen;
+  int counts_[6] = {0, 0, 0, 0, 0, 0};  // kick, dash, turn, turn_neck, move, tackle
+  SelfEstimate last_loc_;
+  int last_see_time_ = -1;
+
+  // Ball.
+  ObjectFilter ball_;
+  int ball_pos_count_ = kNeverSeen;
+  int ball_vel_count_ = kNeverSeen;
+
+  // Other players.
+  PlayerTracker players_;
+  std::array<PlayerSighting, 32> sightings_{};
+  std::array<int, 12> our_types_{};
+  std::array<int, 12> their_types_{};
+  CardBook cards_;
+};
+
+}  // namespace fullback::world

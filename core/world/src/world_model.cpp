@@ -1,0 +1,348 @@
+#include <fullback/world/world_model.h>
+
+#include <algorithm>
+#include <cmath>
+#include <variant>
+
+#include <fullback/sdk/geom/angle.h>
+#include <fullback/world/derived_state.h>
+#include <fullback/world/distance_interval.h>
+#include <fullback/world/self_motion.h>
+
+namespace fullback::world {
+namespace {
+
+constexpr double kSqrt3 = 1.7320508075688772;
+
+// sense_body angles are truncated towards zero: the true value lies on the far side.
+double untruncate(double v) { return v > 0 ? v + 0.5 : v < 0 ? v - 0.5 : 0.0; }
+
+bool is_set_play_with_ball_at_rest(PlayMode m) {
+  switch (m) {
+    case PlayMode::KickOff_l: case PlayMode::KickOff_r: case PlayMode::KickIn_l: case PlayMode::KickIn_r:
+    case PlayMode::FreeKick_l: case PlayMode::FreeKick_r: case PlayMode::CornerKick_l: case PlayMode::CornerKick_r:
+    case PlayMode::GoalKick_l: case PlayMode::GoalKick_r: case PlayMode::IndFreeKick_l: case PlayMode::IndFreeKick_r:
+    case PlayMode::GoalieCatchBall_l: case PlayMode::GoalieCatchBall_r:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+WorldModel::WorldModel(const GameParams& params) : params_(&params) {
+  state_.source = WorldSource::Noisy;
+  state_.params = params_;
+  our_types_.fill(0);
+  their_types_.fill(-1);
+}
+
+void WorldModel::set_identity(Side side, int unum, bool goalie, std::string_view our_team_name) {
+  state_.self.side = side;
+  state_.self.unum = unum;
+  state_.self.goalie = goalie;
+  state_.our_team_name.assign(our_team_name);
+  sign_ = side_sign(side);
+  if (unum >= 1 && unum <= 11) state_.self.type_id = our_types_[static_cast<std::size_t>(unum)];
+}
+
+double WorldModel::self_decay() const { return params_->type(state_.self.type_id).player_decay; }
+
+PlayerMotion WorldModel::player_motion() const {
+  PlayerMotion m;
+  m.decay = params_->server.player_decay;
+  m.rand = params_->server.player_rand;
+  m.max_speed = params_->server.player_speed_max * 1.15 * m.decay;
+  return m;
+}
+
+void WorldModel::predict_ball(const protocol::SenseBodyMessage& sb, bool kicked, const CommandSet& last_sent) {
+  const ServerParams& sp = params_->server;
+  if (!ball_.initialized()) return;
+  double accel_sigma = 0.01;
+  if (kicked) {
+    // Our own kick acted on the ball state of last cycle (physics.md §7).
+    if (const Kick* k = std::get_if<Kick>(&last_sent.body)) {
+      const PlayerType& type = params_->type(state_.self.type_id);
+      const Vec2 rel = ball_.pos() - pos_;
+      const double dist_ball = rel.length() - type.player_size - sp.ball_size;
+      if (dist_ball <= type.kickable_margin + 0.05) {
+        const double power = std::clamp(k->power, sp.minpower, sp.maxpower);
+        const double dir = std::clamp(k->dir, sp.minmoment, sp.maxmoment);
+        const double dir_diff = angle_diff_deg(rel.dir_deg(), body_) / 180.0;
+        const double eff = power * type.kick_power_rate *
+                           (1.0 - 0.25 * dir_diff - 0.25 * std::max(0.0, dist_ball) / type.kickable_margin);
+        Vec2 a = Vec2::polar(eff, body_ + dir);
+        if (a.length() > sp.ball_accel_max) a = a.with_length(sp.ball_accel_max);
+        Vec2 v = ball_.vel() / std::max(sp.ball_decay, 1e-3) + a;  // pre-decay velocity
+        if (v.length() > sp.ball_speed_max) v = v.with_length(sp.ball_speed_max);
+        ball_.set_vel(v * sp.ball_decay);
+        ball_.inflate(0.02, 0.02);
+      } else {
+        accel_sigma = 0.3;
+      }
+    }
+  }
+  // Somebody else near the ball may kick it.
+  for (const TrackedPlayer& t : players_.tracks()) {
+    if (t.active && t.pos_count < 5 && t.filter.pos().dist(ball_.pos()) < 1.6) {
+      accel_sigma = std::max(accel_sigma, 0.6);
+      break;
+    }
+  }
+  ball_.predict(sp.ball_decay, sp.ball_rand, accel_sigma);
+  if (sb.collision_ball) {
+    ball_.set_vel(ball_.vel() * -0.1);
+    ball_.inflate(0.05, 0.05);
+  }
+  ball_.clamp_speed(sp.ball_speed_max * sp.ball_decay);
+}
+
+void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const CommandSet& last_sent) {
+  const ServerParams& sp = params_->server;
+  const PlayerType& type = params_->type(state_.self.type_id);
+  const bool first = !have_sense_body_;
+  const bool stepped = first || sb.time != last_sb_time_ || true;  // every sense_body follows one step
+  state_.stoppage_steps = (!first && sb.time == last_sb_time_) ? state_.stoppage_steps + 1 : 0;
+  state_.time = sb.time;
+  state_.heard_count = 0;
+
+  // Which of last cycle's commands the server executed (sense_body counters).
+  const bool kicked = !first && sb.kick_count > counts_[0];
+  const bool turned = !first && sb.turn_count > counts_[2];
+  const bool necked = !first && sb.turn_neck_count > counts_[3];
+  const bool moved = !first && sb.move_count > counts_[4];
+  counts_[0] = sb.kick_count;
+  counts_[1] = sb.dash_count;
+  counts_[2] = sb.turn_count;
+  counts_[3] = sb.turn_neck_count;
+  counts_[4] = sb.move_count;
+  counts_[5] = sb.tackle_count;
+
+  if (stepped) {
+    // Turn: the speed that divides the moment is last cycle's post-step speed.
+    if (turned) {
+      if (const Turn* t = std::get_if<Turn>(&last_sent.body)) {
+        const double amount = turn_amount(t->moment, speed_, type, sp);
+        body_ = normalize_deg(body_ + amount);
+        const double noise = sp.player_rand * std::fabs(amount);
+        face_var_ += noise * noise / 3.0 + 0.01;
+      } else {
+        face_var_ += 100.0;  // a turn we do not know about
+      }
+    }
+    // Neck: dead-reckon exactly, keep it only while consistent with the truncated report.
+    double neck_pred = neck_;
+    if (necked && last_sent.turn_neck) neck_pred = neck_after_turn(neck_, last_sent.turn_neck->moment, sp);
+    const double n = sb.neck;
+    const double lo = n > 0 ? n : n < 0 ? n - 1.0 : -1.0;
+    const double hi = n > 0 ? n + 1.0 : n < 0 ? n : 1.0;
+    neck_ = (neck_pred >= lo - 0.01 && neck_pred <= hi + 0.01) ? neck_pred : untruncate(n);
+    if (sb.time == 0 && first) body_ = sign_ < 0 ? 180.0 : 0.0;  // every player faces global 0 at connection
+    if (first) { have_face_ = true; face_var_ = 400.0; }
+    const double face = body_ + neck_;
+
+    // Velocity from sense_body (speed and truncated direction relative to the head).
+    speed_ = sb.speed;
+    speed_dir_ = sb.speed_dir;
+    vel_ = speed_ > 0 ? Vec2::polar(speed_, face + untruncate(speed_dir_)) : Vec2{};
+
+    if (moved) {
+      if (const Move* m = std::get_if<Move>(&last_sent.body)) {
+        pos_ = {m->x, m->y};
+        pos_var_ = 0.01;
+        have_pos_ = true;
+      }
+    } else if (have_pos_) {
+      const double decay = self_decay();
+      pos_ += vel_ / decay;  // moved by the pre-decay velocity
+      const double sq = 0.01 / kSqrt3 / 2.0 / decay;
+      const double sd = speed_ * (0.5 / kSqrt3) * kDeg2Rad / decay;
+      pos_var_ += sq * sq + sd * sd + 1e-5;
+      if (sb.collision_player || sb.collision_post || sb.collision_ball) pos_var_ += 0.05;
+    }
+    if (pos_count_ < kNeverSeen) ++pos_count_;
+    if (body_count_ < kNeverSeen) ++body_count_;
+  }
+
+  // Ball and players move one step.
+  predict_ball(sb, kicked, last_sent);
+  if (ball_pos_count_ < kNeverSeen) ++ball_pos_count_;
+  if (ball_vel_count_ < kNeverSeen) ++ball_vel_count_;
+  if (is_set_play_with_ball_at_rest(state_.play_mode) && ball_.initialized()) ball_.update_velocity({}, 1e-4);
+  players_.age(player_motion());
+
+  SelfInfo& s = state_.self;
+  s.stamina = sb.stamina;
+  s.effort = sb.effort;
+  s.stamina_capacity = sb.capacity;
+  s.view_width = sb.view_width;
+  s.view_quality = sb.view_quality;
+  s.focus_dist = sb.focus_dist;
+  s.focus_dir = sb.focus_dir;
+  s.arm_movable = sb.arm_movable;
+  s.arm_expires = sb.arm_expires;
+  s.tackle_expires = sb.tackle_expires;
+  s.foul_charged = sb.foul_charged;
+  s.card = sb.card;
+  s.collided_ball = sb.collision_ball;
+  s.collided_player = sb.collision_player;
+  s.collided_post = sb.collision_post;
+  have_sense_body_ = true;
+  last_sb_time_ = sb.time;
+  export_state();
+}
+
+void WorldModel::update_see(const protocol::SeeMessage& see) {
+  const ServerParams& sp = params_->server;
+  last_see_time_ = see.time;
+  SelfPrior prior;
+  prior.has_pos = have_pos_;
+  prior.pos = pos_;
+  prior.pos_var = pos_var_;
+  prior.has_face = have_face_;
+  prior.face = normalize_deg(body_ + neck_);
+  prior.face_var = face_var_;
+  last_loc_ = localize_self(see, sign_, sp.quantize_step_l, prior);
+  if (last_loc_.ok) {
+    pos_ = last_loc_.pos;
+    pos_var_ = std::max(last_loc_.pos_var, 1e-6);
+    body_ = normalize_deg(last_loc_.face - neck_);
+    face_var_ = std::max(last_loc_.face_var, 1e-4);
+    have_pos_ = have_face_ = true;
+    pos_count_ = 0;
+    body_count_ = 0;
+    state_.valid = true;
+  }
+  const double face = normalize_deg(body_ + neck_);
+  vel_ = speed_ > 0 ? Vec2::polar(speed_, face + untruncate(speed_dir_)) : Vec2{};
+  if (!have_pos_) return;
+
+  auto make_polar = [&](double dist, double dir, bool has_change, double dchg, double dirchg, double& halfw) {
+    PolarSighting ps;
+    ps.observer = pos_;
+    ps.observer_vel = vel_;
+    ps.observer_pos_var = pos_var_;
+    ps.observer_face_var = face_var_;
+    ps.dir_global = normalize_deg(face + dir);
+    const DistanceInterval iv = seen_distance_interval(dist, sp.quantize_step);
+    ps.dist = iv.mid();
+    ps.dist_sigma = std::max(iv.half_width() / kSqrt3, 0.01);
+    ps.reported_dist = dist;
+    ps.has_change = has_change;
+    ps.dist_change = dchg;
+    ps.dir_change = dirchg;
+    halfw = iv.half_width();
+    return ps;
+  };
+
+  // Ball.
+  if (see.has_ball) {
+    const protocol::SeenBall& b = see.ball;
+    double hw = 0;
+    const PolarSighting ps = make_polar(b.dist, b.dir, b.has_change, b.dist_change, b.dir_change, hw);
+    ball_.update(ps);
+    ball_pos_count_ = 0;
+    if (b.has_change) ball_vel_count_ = 0;
+    else if (ball_.vel_var() < 0.01) ball_vel_count_ = std::min(ball_vel_count_, 1);
+  } else if (ball_.initialized()) {
+    // Not seen although it should be: the estimate is wrong; widen it.
+    const Vec2 rel = ball_.pos() - pos_;
+    const double half = 0.5 * visible_angle_deg(state_.self.view_width, sp.visible_angle);
+    const double unc = 1.0 + 2.0 * std::sqrt(ball_.pos_var());
+    if (rel.length() > unc && angle_diff_deg(rel.dir_deg(), face) + std::atan2(unc, rel.length()) * kRad2Deg < half) {
+      ball_.inflate(25.0, 1.0);
+      ball_pos_count_ = std::max(ball_pos_count_, 10);
+    }
+  }
+
+  // Players.
+  int n = 0;
+  for (int i = 0; i < see.player_count && n < static_cast<int>(sightings_.size()); ++i) {
+    const protocol::SeenPlayer& p = see.players[static_cast<std::size_t>(i)];
+    PlayerSighting& s = sightings_[static_cast<std::size_t>(n++)];
+    s = PlayerSighting{};
+    if (p.team.empty()) s.team = TeamTag::Unknown;
+    else if (p.team == state_.our_team_name.view()) s.team = TeamTag::Ours;
+    else {
+      s.team = TeamTag::Theirs;
+      if (state_.their_team_name.empty()) state_.their_team_name.assign(p.team);
+    }
+    s.unum = p.unum;
+    s.goalie = p.goalie;
+    s.polar = make_polar(p.dist, p.dir, p.has_change, p.dist_change, p.dir_change, s.dist_halfwidth);
+    if (p.has_body) {
+      s.has_body = true;
+      s.body = normalize_deg(face + p.body);
+      s.face = normalize_deg(face + p.head);
+    }
+    s.pointing = p.pointing;
+    s.point_dir = normalize_deg(face + p.point_dir);
+    s.tackling = p.tackling;
+    s.kicking = p.kicking;
+  }
+  const PlayerMotion motion = player_motion();
+  players_.observe(sightings_.data(), n, motion);
+  players_.remove_ghosts(pos_, face, visible_angle_deg(state_.self.view_width, sp.visible_angle), sp.visible_distance);
+  export_state();
+}
+
+void WorldModel::update_hear(const protocol::HearMessage& hear) {
+  const PlayMode before = state_.play_mode;
+  apply_hear(state_, cards_, hear, state_.self.side == Side::Neutral ? Side::Left : state_.self.side);
+  if (state_.play_mode != before) {
+    const PlayMode m = state_.play_mode;
+    if (m == PlayMode::KickOff_l || m == PlayMode::KickOff_r) {
+      ball_.reset({0, 0}, 1e-4, {}, 1e-6);  // the referee puts the ball on the centre spot
+      ball_pos_count_ = std::min(ball_pos_count_, 1);
+    } else if (is_set_play_with_ball_at_rest(m) && ball_.initialized()) {
+      ball_.update_velocity({}, 1e-4);
+    }
+  }
+}
+
+void WorldModel::update_change_player_type(const protocol::ChangePlayerTypeMessage& m) {
+  if (m.unum < 1 || m.unum > 11) return;
+  const auto u = static_cast<std::size_t>(m.unum);
+  if (m.goalie_form) return;  // a goalie assignment, not a type change
+  if (m.has_type) {
+    our_types_[u] = m.type_id;
+    if (m.unum == state_.self.unum) state_.self.type_id = m.type_id;
+  } else {
+    their_types_[u] = -1;
+  }
+}
+
+void WorldModel::export_state() {
+  SelfInfo& s = state_.self;
+  s.pos = pos_;
+  s.vel = vel_;
+  s.body = normalize_deg(body_);
+  s.neck = neck_;
+  s.face = normalize_deg(body_ + neck_);
+  s.pos_count = pos_count_;
+  s.vel_count = have_sense_body_ ? 0 : kNeverSeen;
+  s.body_count = body_count_;
+  s.pos_error = std::sqrt(std::max(pos_var_, 0.0));
+  state_.ball.pos = ball_.pos();
+  state_.ball.vel = ball_.vel();
+  state_.ball.pos_count = ball_.initialized() ? ball_pos_count_ : kNeverSeen;
+  state_.ball.vel_count = ball_.initialized() ? ball_vel_count_ : kNeverSeen;
+  players_.export_to(state_, s.side == Side::Neutral ? Side::Left : s.side, our_types_, their_types_);
+  for (int i = 0; i < state_.player_count; ++i) {
+    PlayerInfo& p = state_.players[static_cast<std::size_t>(i)];
+    if (p.unum >= 1 && p.unum <= 11) {
+      const auto u = static_cast<std::size_t>(p.unum);
+      p.card = p.side == s.side ? cards_.ours[u] : p.side == opposite(s.side) ? cards_.theirs[u] : Card::None;
+    }
+  }
+  s.card = state_.self.card;
+}
+
+void WorldModel::prepare_decision() {
+  export_state();
+  fill_derived(state_, *params_);
+}
+
+}  // namespace fullback::world
