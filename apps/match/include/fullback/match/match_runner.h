@@ -1,0 +1,53 @@
+#pragma once
+// Plays a series of matches between two team start commands on fullback-sim or rcssserver,
+// several at once on separate port triples, and collects their results.
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fullback/match/match_stats.h>
+
+namespace fullback::match {
+
+struct RunnerConfig {
+  std::string server;                     ///< executable: fullback-sim or rcssserver
+  std::vector<std::string> server_args;   ///< extra server::name=value options
+  /// Team start commands (run with /bin/sh -c). Placeholders: {host} {port} {olcoach_port}
+  /// {match} {logdir}.
+  std::string left_cmd;
+  std::string right_cmd;
+  std::string left_name = "left";
+  std::string right_name = "right";
+  int matches = 10;
+  int jobs = 1;
+  int base_port = 17000;                  ///< match slot k uses base_port + 10 k .. + 2
+  int half_time_seconds = 300;            ///< server::half_time (seconds; 300 = 3000 cycles)
+  bool synch_mode = true;
+  bool alternate_sides = false;           ///< odd matches put the team under test on the right
+  double timeout_seconds = 1800;          ///< per match, then the match is invalid
+  double right_team_delay_seconds = 1.5;  ///< so the left command connects first and gets side l
+  double team_exit_grace_seconds = 3.0;   ///< after the server exits, before teams are stopped
+  std::string out_dir = "match-out";
+};
+
+/// Called after each finished match with all results so far.
+using ProgressFn = std::function<void(const std::vector<MatchResult>& done, int total)>;
+
+std::vector<MatchResult> run_series(const RunnerConfig& cfg, const ProgressFn& progress);
+
+/// Replaces {name} placeholders; unknown placeholders are left as they are.
+std::string expand_placeholders(std::string_view cmd, std::string_view host, int port, int olcoach_port, int match,
+                                std::string_view logdir);
+
+/// Reads a server's console output: the last "Score: a - b" line (left first) and the number
+/// of player disconnections. Returns false when no score line is present.
+struct ServerOutcome {
+  int left_goals = 0;
+  int right_goals = 0;
+  int disconnects = 0;
+  int cycles = 0;   ///< last cycle mentioned, 0 if unknown
+};
+bool parse_server_output(std::string_view text, ServerOutcome& out);
+
+}  // namespace fullback::match

@@ -1,0 +1,123 @@
+// fullback-match: plays N matches between two team start commands and reports W/D/L, win
+// rate, expected win rate W/(W+L) with 95% CIs, goal distributions (console, JSON, Markdown,
+// PNG plot when Debian's python3-matplotlib is installed).
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <string_view>
+
+#include <fullback/match/match_report.h>
+#include <fullback/match/match_runner.h>
+
+namespace {
+
+constexpr std::string_view kUsage = R"(usage: fullback-match --left CMD --right CMD [options]
+
+Plays matches between two teams and reports their statistics. CMD is a shell command that
+starts a whole team; {host}, {port}, {olcoach_port}, {match} and {logdir} are replaced.
+
+options:
+  --left CMD            team under test (connects first, plays on the left)
+  --right CMD           opponent
+  --left-name NAME      label for reports (default: left)
+  --right-name NAME     label for reports (default: right)
+  --server PATH         fullback-sim (default) or rcssserver
+  --server-arg OPT      extra server option, e.g. server::fullstate_l=true (repeatable)
+  -n, --matches N       number of matches (default 10)
+  -j, --jobs J          matches in parallel (default 1)
+  --base-port P         first port; slot k uses P+10k .. P+10k+2 (default 17000)
+  --half-time S         server::half_time in seconds: 300 = 3000 cycles (default 300)
+  --normal-mode         real-time server (default: synch mode)
+  --alternate-sides     put the team under test on the right in odd matches
+  --timeout S           per-match timeout in seconds (default 1800)
+  --out DIR             output directory (default match-out)
+  --plot-script PATH    goal-distribution plotter (default: tools/plot_goals.py next to the source)
+  -h, --help            this text
+)";
+
+void progress_bar(const std::vector<fullback::match::MatchResult>& done, int total) {
+  const auto s = fullback::match::summarize(done);
+  const int width = 30;
+  const int filled = total > 0 ? static_cast<int>(done.size()) * width / total : width;
+  std::fprintf(stderr, "\r[%.*s%*s] %zu/%d  W %d D %d L %d  invalid %d", filled,
+               "##############################", width - filled, "", done.size(), total, s.wins, s.draws, s.losses,
+               s.invalid);
+  if (static_cast<int>(done.size()) == total) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fullback::match::RunnerConfig cfg;
+  cfg.server = "fullback-sim";
+  std::string plot_script = FULLBACK_SOURCE_DIR "/tools/plot_goals.py";
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    auto value = [&](const char* what) -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "fullback-match: %s needs a value\n", what);
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    auto integer = [&](const char* what) {
+      const std::string v = value(what);
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || n < 0) {
+        std::fprintf(stderr, "fullback-match: %s: '%s' is not a non-negative integer\n", what, v.c_str());
+        std::exit(2);
+      }
+      return static_cast<int>(n);
+    };
+    if (a == "-h" || a == "--help") { std::cout << kUsage; return 0; }
+    else if (a == "--left") cfg.left_cmd = value("--left");
+    else if (a == "--right") cfg.right_cmd = value("--right");
+    else if (a == "--left-name") cfg.left_name = value("--left-name");
+    else if (a == "--right-name") cfg.right_name = value("--right-name");
+    else if (a == "--server") cfg.server = value("--server");
+    else if (a == "--server-arg") cfg.server_args.push_back(value("--server-arg"));
+    else if (a == "-n" || a == "--matches") cfg.matches = integer("--matches");
+    else if (a == "-j" || a == "--jobs") cfg.jobs = integer("--jobs");
+    else if (a == "--base-port") cfg.base_port = integer("--base-port");
+    else if (a == "--half-time") cfg.half_time_seconds = integer("--half-time");
+    else if (a == "--normal-mode") cfg.synch_mode = false;
+    else if (a == "--alternate-sides") cfg.alternate_sides = true;
+    else if (a == "--timeout") cfg.timeout_seconds = integer("--timeout");
+    else if (a == "--out") cfg.out_dir = value("--out");
+    else if (a == "--plot-script") plot_script = value("--plot-script");
+    else {
+      std::fprintf(stderr, "fullback-match: unknown option '%s' (see --help)\n", argv[i]);
+      return 2;
+    }
+  }
+  if (cfg.left_cmd.empty() || cfg.right_cmd.empty()) {
+    std::fprintf(stderr, "fullback-match: --left and --right are required (see --help)\n");
+    return 2;
+  }
+  std::filesystem::create_directories(cfg.out_dir);
+  const auto results = fullback::match::run_series(cfg, progress_bar);
+  const auto summary = fullback::match::summarize(results);
+  const fullback::match::SeriesInfo info{cfg.left_name, cfg.right_name, cfg.server, cfg.half_time_seconds};
+
+  fullback::match::write_console_table(std::cout, info, summary);
+  const std::filesystem::path out(cfg.out_dir);
+  {
+    std::ofstream json(out / "summary.json");
+    fullback::match::write_json(json, info, summary, results);
+    std::ofstream md(out / "summary.md");
+    fullback::match::write_markdown(md, info, summary);
+  }
+  std::cout << "reports: " << (out / "summary.json").string() << ", " << (out / "summary.md").string() << '\n';
+  if (std::filesystem::exists(plot_script) && std::filesystem::exists("/usr/bin/python3")) {
+    const std::string cmd = "/usr/bin/python3 '" + plot_script + "' '" + (out / "summary.json").string() + "' '" +
+                            (out / "goals.png").string() + "'";
+    if (std::system(cmd.c_str()) == 0) std::cout << "plot: " << (out / "goals.png").string() << '\n';
+    else std::cout << "plot: skipped (python3-matplotlib missing?)\n";
+  }
+  return summary.valid > 0 ? 0 : 1;
+}

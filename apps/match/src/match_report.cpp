@@ -1,0 +1,145 @@
+#include <fullback/match/match_report.h>
+
+#include <cstdio>
+#include <ostream>
+#include <string_view>
+
+namespace fullback::match {
+
+namespace {
+
+std::string pct(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f%%", 100.0 * v);
+  return buf;
+}
+
+std::string num(double v, int decimals = 2) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string json_string(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string json_distribution(const std::map<int, int>& d) {
+  std::string out = "{";
+  char buf[48];
+  for (const auto& [k, v] : d) {
+    std::snprintf(buf, sizeof buf, "%s\"%d\": %d", out.size() > 1 ? ", " : "", k, v);
+    out += buf;
+  }
+  out += '}';
+  return out;
+}
+
+std::string json_proportion(const Proportion& p) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "{\"value\": %.4f, \"ci95\": [%.4f, %.4f], \"successes\": %d, \"trials\": %d}",
+                p.value, p.ci_low, p.ci_high, p.successes, p.trials);
+  return buf;
+}
+
+std::string interval(const Proportion& p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f%% [%.1f%%, %.1f%%]", 100.0 * p.value, 100.0 * p.ci_low, 100.0 * p.ci_high);
+  return buf;
+}
+
+void distribution_rows(std::ostream& out, const std::map<int, int>& d, int total, std::string_view indent) {
+  for (const auto& [k, v] : d) {
+    out << indent << (k >= 0 ? " " : "") << k << ": " << v;
+    if (total > 0) out << " (" << pct(static_cast<double>(v) / total) << ")";
+    out << '\n';
+  }
+}
+
+}  // namespace
+
+void write_console_table(std::ostream& out, const SeriesInfo& info, const MatchSummary& s) {
+  out << info.left_name << " vs " << info.right_name << " on " << info.server << ": " << s.played << " matches, "
+      << s.valid << " valid, " << s.invalid << " invalid\n";
+  out << "  wins / draws / losses   " << s.wins << " / " << s.draws << " / " << s.losses << '\n';
+  out << "  win rate (95% CI)       " << interval(s.win_rate) << '\n';
+  out << "  expected win rate       " << interval(s.expected_win_rate) << "   (W/(W+L))\n";
+  out << "  avg goals for/against   " << num(s.avg_goals_for) << " / " << num(s.avg_goals_against) << '\n';
+  if (s.avg_shots_for >= 0)
+    out << "  avg shots for/against   " << num(s.avg_shots_for) << " / " << num(s.avg_shots_against) << '\n';
+  out << "  disconnects             " << s.disconnects << '\n';
+  out << "  goals for:\n";
+  distribution_rows(out, s.goals_for_distribution, s.valid, "    ");
+  out << "  goals against:\n";
+  distribution_rows(out, s.goals_against_distribution, s.valid, "    ");
+  out << "  goal difference:\n";
+  distribution_rows(out, s.goal_difference_distribution, s.valid, "    ");
+}
+
+void write_json(std::ostream& out, const SeriesInfo& info, const MatchSummary& s,
+                const std::vector<MatchResult>& results) {
+  out << "{\n";
+  out << "  \"left\": " << json_string(info.left_name) << ",\n";
+  out << "  \"right\": " << json_string(info.right_name) << ",\n";
+  out << "  \"server\": " << json_string(info.server) << ",\n";
+  out << "  \"half_time_seconds\": " << info.half_time_seconds << ",\n";
+  out << "  \"played\": " << s.played << ", \"valid\": " << s.valid << ", \"invalid\": " << s.invalid << ",\n";
+  out << "  \"wins\": " << s.wins << ", \"draws\": " << s.draws << ", \"losses\": " << s.losses << ",\n";
+  out << "  \"win_rate\": " << json_proportion(s.win_rate) << ",\n";
+  out << "  \"expected_win_rate\": " << json_proportion(s.expected_win_rate) << ",\n";
+  out << "  \"avg_goals_for\": " << num(s.avg_goals_for, 4) << ", \"avg_goals_against\": " << num(s.avg_goals_against, 4)
+      << ",\n";
+  if (s.avg_shots_for >= 0)
+    out << "  \"avg_shots_for\": " << num(s.avg_shots_for, 4) << ", \"avg_shots_against\": "
+        << num(s.avg_shots_against, 4) << ",\n";
+  out << "  \"disconnects\": " << s.disconnects << ",\n";
+  out << "  \"goals_for_distribution\": " << json_distribution(s.goals_for_distribution) << ",\n";
+  out << "  \"goals_against_distribution\": " << json_distribution(s.goals_against_distribution) << ",\n";
+  out << "  \"goal_difference_distribution\": " << json_distribution(s.goal_difference_distribution) << ",\n";
+  out << "  \"matches\": [";
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const MatchResult& r = results[i];
+    out << (i ? ",\n    " : "\n    ") << "{\"index\": " << r.index << ", \"valid\": " << (r.valid ? "true" : "false")
+        << ", \"goals_for\": " << r.goals_for << ", \"goals_against\": " << r.goals_against
+        << ", \"shots_for\": " << r.shots_for << ", \"shots_against\": " << r.shots_against
+        << ", \"disconnects\": " << r.disconnects << ", \"cycles\": " << r.cycles
+        << ", \"wall_seconds\": " << num(r.wall_seconds, 1);
+    if (!r.valid) out << ", \"invalid_reason\": " << json_string(r.invalid_reason);
+    out << "}";
+  }
+  out << (results.empty() ? "]\n" : "\n  ]\n");
+  out << "}\n";
+}
+
+void write_markdown(std::ostream& out, const SeriesInfo& info, const MatchSummary& s) {
+  out << "## " << info.left_name << " vs " << info.right_name << "\n\n";
+  out << "Server: `" << info.server << "`, half time " << info.half_time_seconds << " s, " << s.played
+      << " matches (" << s.valid << " valid, " << s.invalid << " invalid, " << s.disconnects << " disconnects).\n\n";
+  out << "| W | D | L | win rate (95% CI) | expected win rate W/(W+L) (95% CI) | goals for | goals against |\n";
+  out << "|---|---|---|---|---|---|---|\n";
+  out << "| " << s.wins << " | " << s.draws << " | " << s.losses << " | " << interval(s.win_rate) << " | "
+      << interval(s.expected_win_rate) << " | " << num(s.avg_goals_for) << " | " << num(s.avg_goals_against)
+      << " |\n\n";
+  out << "| goal difference | matches |\n|---|---|\n";
+  for (const auto& [k, v] : s.goal_difference_distribution) out << "| " << k << " | " << v << " |\n";
+  out << '\n';
+}
+
+}  // namespace fullback::match

@@ -1,0 +1,237 @@
+#include <fullback/match/match_runner.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fullback::match {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string expand_placeholders(std::string_view cmd, std::string_view host, int port, int olcoach_port, int match,
+                                std::string_view logdir) {
+  std::string out;
+  out.reserve(cmd.size() + 32);
+  for (std::size_t i = 0; i < cmd.size();) {
+    if (cmd[i] == '{') {
+      const std::size_t close = cmd.find('}', i);
+      if (close != std::string_view::npos) {
+        const std::string_view key = cmd.substr(i + 1, close - i - 1);
+        bool known = true;
+        if (key == "host") out += host;
+        else if (key == "port") out += std::to_string(port);
+        else if (key == "olcoach_port") out += std::to_string(olcoach_port);
+        else if (key == "match") out += std::to_string(match);
+        else if (key == "logdir") out += logdir;
+        else known = false;
+        if (known) {
+          i = close + 1;
+          continue;
+        }
+      }
+    }
+    out += cmd[i++];
+  }
+  return out;
+}
+
+bool parse_server_output(std::string_view text, ServerOutcome& out) {
+  static const std::regex score_re(R"(Score:\s*(\d+)\s*-\s*(\d+))");
+  bool found = false;
+  std::istringstream in{std::string(text)};
+  std::string line;
+  out.disconnects = 0;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_search(line, m, score_re)) {
+      out.left_goals = std::stoi(m[1]);
+      out.right_goals = std::stoi(m[2]);
+      found = true;
+    }
+    if (line.find("disconnected") != std::string::npos) ++out.disconnects;
+  }
+  return found;
+}
+
+namespace {
+
+/// A child process in its own process group, so the whole team can be stopped.
+class Child {
+ public:
+  Child() = default;
+  Child(const std::string& cmd, const fs::path& log, const std::vector<std::pair<std::string, std::string>>& env) {
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::setpgid(0, 0);
+      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd >= 0) {
+        ::dup2(fd, 1);
+        ::dup2(fd, 2);
+        ::close(fd);
+      }
+      const int devnull = ::open("/dev/null", O_RDONLY);
+      if (devnull >= 0) ::dup2(devnull, 0);
+      for (const auto& [k, v] : env) ::setenv(k.c_str(), v.c_str(), 1);
+      ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    if (pid_ > 0) ::setpgid(pid_, pid_);
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  Child(Child&& o) noexcept : pid_(o.pid_), status_(o.status_) { o.pid_ = -1; }
+  Child& operator=(Child&& o) noexcept {
+    std::swap(pid_, o.pid_);
+    std::swap(status_, o.status_);
+    return *this;
+  }
+  ~Child() { stop(); }
+
+  bool started() const { return pid_ > 0; }
+  /// True when the process has exited (reaps it).
+  bool poll() {
+    if (pid_ <= 0) return true;
+    int st = 0;
+    const pid_t r = ::waitpid(pid_, &st, WNOHANG);
+    if (r == pid_) {
+      status_ = st;
+      pid_ = -1;
+      return true;
+    }
+    return false;
+  }
+  /// SIGTERM to the group, then SIGKILL after a grace period.
+  void stop(double grace_seconds = 3.0) {
+    if (pid_ <= 0) return;
+    ::kill(-pid_, SIGTERM);
+    const auto deadline = Clock::now() + std::chrono::duration<double>(grace_seconds);
+    while (Clock::now() < deadline) {
+      if (poll()) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (pid_ > 0) {
+      ::kill(-pid_, SIGKILL);
+      int st = 0;
+      ::waitpid(pid_, &st, 0);
+      pid_ = -1;
+    }
+  }
+  pid_t pid() const { return pid_; }
+
+ private:
+  pid_t pid_ = -1;
+  int status_ = 0;
+};
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+MatchResult play_one(const RunnerConfig& cfg, int index, int slot) {
+  MatchResult r;
+  r.index = index;
+  const int port = cfg.base_port + 10 * slot;
+  const bool swapped = cfg.alternate_sides && (index % 2 == 1);
+  const fs::path dir = fs::path(cfg.out_dir) / ("match_" + std::to_string(index));
+  fs::create_directories(dir / "rcssconf");
+  const std::string name = "match_" + std::to_string(index);
+
+  std::ostringstream server;
+  server << cfg.server << " server::port=" << port << " server::coach_port=" << port + 1
+         << " server::olcoach_port=" << port + 2 << " server::synch_mode=" << (cfg.synch_mode ? "true" : "false")
+         << " server::auto_mode=true server::connect_wait=300 server::kick_off_wait=10 server::game_over_wait=1"
+         << " server::half_time=" << cfg.half_time_seconds
+         << " server::nr_extra_halfs=0 server::penalty_shoot_outs=false"
+         << " server::game_logging=true server::game_log_dir=" << dir.string() << " server::game_log_fixed=true"
+         << " server::game_log_fixed_name=" << name << " server::game_log_dated=false server::text_logging=false";
+  for (const std::string& a : cfg.server_args) server << ' ' << a;
+
+  const auto start = Clock::now();
+  Child srv(server.str(), dir / "server.log", {{"RCSS_CONF_DIR", (dir / "rcssconf").string()}});
+  if (!srv.started()) {
+    r.invalid_reason = "cannot start server";
+    return r;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const std::string& first_cmd = swapped ? cfg.right_cmd : cfg.left_cmd;
+  const std::string& second_cmd = swapped ? cfg.left_cmd : cfg.right_cmd;
+  Child first(expand_placeholders(first_cmd, "127.0.0.1", port, port + 2, index, (dir / "l").string()),
+              dir / "team_l.log", {});
+  std::this_thread::sleep_for(std::chrono::duration<double>(cfg.right_team_delay_seconds));
+  Child second(expand_placeholders(second_cmd, "127.0.0.1", port, port + 2, index, (dir / "r").string()),
+               dir / "team_r.log", {});
+
+  bool timed_out = false;
+  while (!srv.poll()) {
+    if (Clock::now() - start > std::chrono::duration<double>(cfg.timeout_seconds)) {
+      timed_out = true;
+      srv.stop();
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  // Teams get a moment to see the end and print their summaries, then are stopped.
+  const auto grace = Clock::now() + std::chrono::duration<double>(cfg.team_exit_grace_seconds);
+  while (Clock::now() < grace && !(first.poll() && second.poll()))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  first.stop();
+  second.stop();
+  r.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+
+  ServerOutcome o;
+  if (timed_out) {
+    r.invalid_reason = "timeout";
+    return r;
+  }
+  if (!parse_server_output(read_file(dir / "server.log"), o)) {
+    r.invalid_reason = "no final score in server output";
+    return r;
+  }
+  r.valid = true;
+  r.goals_for = swapped ? o.right_goals : o.left_goals;
+  r.goals_against = swapped ? o.left_goals : o.right_goals;
+  r.disconnects = o.disconnects;
+  r.cycles = o.cycles;
+  return r;
+}
+
+}  // namespace
+
+std::vector<MatchResult> run_series(const RunnerConfig& cfg, const ProgressFn& progress) {
+  std::vector<MatchResult> results;
+  std::mutex mu;
+  std::atomic<int> next{0};
+  const int jobs = std::max(1, std::min(cfg.jobs, cfg.matches));
+  std::vector<std::thread> workers;
+  for (int slot = 0; slot < jobs; ++slot) {
+    workers.emplace_back([&, slot] {
+      for (int i = next++; i < cfg.matches; i = next++) {
+        MatchResult r = play_one(cfg, i, slot);
+        std::lock_guard lock(mu);
+        results.push_back(std::move(r));
+        if (progress) progress(results, cfg.matches);
+      }
+    });
+  }
+  for (auto& w : workers) w.join();
+  std::sort(results.begin(), results.end(), [](const MatchResult& a, const MatchResult& b) { return a.index < b.index; });
+  return results;
+}
+
+}  // namespace fullback::match
