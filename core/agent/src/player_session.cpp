@@ -1,0 +1,358 @@
+#include <fullback/agent/player_session.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <optional>
+#include <string_view>
+
+#include <fullback/agent/command_legalizer.h>
+#include <fullback/agent/command_tracker.h>
+#include <fullback/agent/decision_timing.h>
+#include <fullback/agent/log.h>
+#include <fullback/agent/udp_client.h>
+#include <fullback/protocol/decoder.h>
+#include <fullback/protocol/encoder.h>
+#include <fullback/world/fullstate_world_model.h>
+#include <fullback/world/world_model.h>
+
+namespace fullback::agent {
+namespace {
+
+double now_ms() {
+  using namespace std::chrono;
+  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+std::string_view text_of(const protocol::EncodeResult& r, const std::array<char, 8192>& buf) {
+  return {buf.data(), r.size};
+}
+
+}  // namespace
+
+struct PlayerSession::Impl {
+  PlayerOptions opt;
+  DecisionMaker& dm;
+  UdpClient client;
+  protocol::Decoder decoder;
+  GameParams params;
+  world::WorldModel wm{params};
+  world::FullstateWorldModel fwm{params};
+  DecisionTiming timing;
+  CommandTracker tracker;
+  DebugLog log;
+  RunSummary summary;
+
+  Side side = Side::Neutral;
+  int unum = 0;
+  bool synch = false;
+  bool game_over = false;
+  bool frozen = false;
+  int arm_movable = 0;
+  int stopped = 0;              // steps at the same cycle number, for the log stamp
+  int last_time = -1;
+  DecisionTrigger pending = DecisionTrigger::None;
+  CommandSet sent_since_sense;  // what the world model dead-reckons with
+  std::array<char, 8192> rx{};
+  std::array<char, 8192> tx{};
+
+  Impl(const PlayerOptions& o, DecisionMaker& d) : opt(o), dm(d) {}
+
+  void console(LogLevel level, const char* fmt, const std::string& a) const {
+    if (level > opt.log_level) return;
+    std::fprintf(stderr, "fullback-player %s %s: ", opt.team.c_str(), unum > 0 ? std::to_string(unum).c_str() : "?");
+    std::fprintf(stderr, fmt, a.c_str());
+    std::fputc('\n', stderr);
+  }
+
+  bool send(std::string_view text) {
+    if (client.send(text)) return true;
+    console(LogLevel::Warn, "send failed: %s", client.last_error());
+    return false;
+  }
+
+  void send_bye() {
+    const auto r = protocol::encode_bye(tx);
+    if (r.ok) send(text_of(r, tx));
+  }
+
+  int finish(int code) {
+    dm.on_exit();
+    summary.cycles = timing.decisions();
+    summary.missed = timing.missed();
+    summary.late = timing.late();
+    summary.lost_commands = tracker.lost();
+    log.write(LogLevel::Info, "exit", "code=%d late_sees=%d unexpected_sees=%d see_wait=%.1fms", code, timing.late_sees(),
+              timing.unexpected_sees(), timing.see_wait_ms());
+    log.close();
+    std::printf("%s\n", format_summary(opt.team, unum > 0 ? std::to_string(unum) : "?", summary).c_str());
+    std::fflush(stdout);
+    return code;
+  }
+
+  /// init or reconnect, with retries. Returns an exit code, or -1 when connected.
+  int connect() {
+    if (const std::string err = client.open(opt.host, opt.connect_port()); !err.empty()) {
+      console(LogLevel::Error, "%s", err);
+      return kExitSocket;
+    }
+    client.watch_signals();
+    const auto init = opt.reconnect_unum > 0 ? protocol::encode_reconnect(opt.team, opt.reconnect_unum, tx)
+                                             : protocol::encode_init(opt.team, opt.version, opt.goalie, tx);
+    if (!init.ok) {
+      console(LogLevel::Error, "%s", std::string(init.error));
+      return kExitUsage;
+    }
+    const std::string init_text(text_of(init, tx));
+    for (int attempt = 1; attempt <= opt.init_attempts; ++attempt) {
+      send(init_text);
+      const double deadline = now_ms() + opt.init_timeout_seconds * 1000.0;
+      for (;;) {
+        const double left = deadline - now_ms();
+        if (left <= 0) break;
+        std::size_t n = 0;
+        const auto st = client.receive(rx, n, left);
+        if (st == UdpClient::Recv::Stopped) return kExitOk;
+        if (st == UdpClient::Recv::Error) {
+          console(LogLevel::Error, "receive failed: %s", client.last_error());
+          return kExitSocket;
+        }
+        if (st == UdpClient::Recv::Timeout) break;
+        const auto type = decoder.decode({rx.data(), n});
+        if (type == protocol::MessageType::Init || type == protocol::MessageType::Reconnect) {
+          client.follow_last_sender();  // the dedicated port (protocol.md §1)
+          side = decoder.init().side;
+          unum = type == protocol::MessageType::Init ? decoder.init().unum : opt.reconnect_unum;
+          return -1;
+        }
+        if (type == protocol::MessageType::Error) {
+          const InitFailure f = describe_init_error(decoder.reply().what, opt.team);
+          console(LogLevel::Error, "%s", f.message + " (server: (error " + std::string(decoder.reply().what) + "))");
+          ++summary.errors;
+          return f.exit_code;
+        }
+      }
+      if (attempt < opt.init_attempts)
+        console(LogLevel::Warn, "%s", "no reply to init from " + opt.host + ":" + std::to_string(opt.connect_port()) +
+                                          ", retrying (" + std::to_string(attempt) + "/" + std::to_string(opt.init_attempts) + ")");
+    }
+    console(LogLevel::Error, "%s", "no reply from the server at " + opt.host + ":" + std::to_string(opt.connect_port()) +
+                                       " after " + std::to_string(opt.init_attempts) + " init attempts; is it running?");
+    return kExitNoInitReply;
+  }
+
+  void configure_after_server_param() {
+    synch = params.server.synch_mode;
+    TimingConfig tc;
+    tc.synch_mode = synch;
+    tc.simulator_step_ms = params.server.simulator_step * params.server.slow_down_factor;
+    timing = DecisionTiming(tc);
+    tracker.set_strict(synch);
+    log.write(LogLevel::Info, "system", "server_param: synch_mode=%d simulator_step=%d", synch ? 1 : 0,
+              params.server.simulator_step);
+  }
+
+  void handle(std::string_view msg, double t) {
+    using protocol::MessageType;
+    const MessageType type = decoder.decode(msg);
+    switch (type) {
+      case MessageType::ServerParam:
+        params.server = decoder.server_params();
+        configure_after_server_param();
+        break;
+      case MessageType::PlayerParam:
+        params.player = decoder.player_params();
+        break;
+      case MessageType::PlayerTypeMsg: {
+        const PlayerType& pt = decoder.player_type();
+        if (pt.id >= 0 && pt.id < kMaxPlayerTypes) {
+          params.types[pt.id] = pt;
+          if (pt.id + 1 > params.type_count) params.type_count = pt.id + 1;
+        }
+        break;
+      }
+      case MessageType::SenseBody: {
+        const auto& sb = decoder.sense_body();
+        stopped = sb.time == last_time ? stopped + 1 : 0;
+        last_time = sb.time;
+        log.set_time(sb.time, stopped);
+        const int missed_before = timing.missed();
+        wm.update_sense_body(sb, sent_since_sense);
+        sent_since_sense.clear();
+        timing.on_sense_body(sb.time, sb.view_width, t);
+        if (timing.missed() > missed_before) {
+          log.write(LogLevel::Warn, "timing", "missed %d cycle(s)", timing.missed() - missed_before);
+          console(LogLevel::Info, "%s", "missed a cycle before " + std::to_string(sb.time));
+        }
+        if (const int lost = tracker.on_sense_body(counts_of(sb)); lost > 0) {
+          log.write(LogLevel::Warn, "command", "%d command(s) lost (server counters behind)", lost);
+          console(LogLevel::Info, "%s", std::to_string(lost) + " command(s) lost at " + std::to_string(sb.time));
+        }
+        frozen = sb.tackle_expires > 0 || sb.foul_charged > 0;
+        arm_movable = sb.arm_movable;
+        log.write(LogLevel::Debug, "sense", "sense_body width=%s see_expected=%d deadline=%+.1fms",
+                  std::string(view_width_name(sb.view_width)).c_str(), timing.see_expected() ? 1 : 0,
+                  timing.deadline_ms() ? *timing.deadline_ms() - t : -1.0);
+        break;
+      }
+      case MessageType::See:
+        wm.update_see(decoder.see());
+        if (timing.on_see(decoder.see().time, t)) pending = DecisionTrigger::See;
+        log.write(LogLevel::Debug, "see", "see %d objects=%d", decoder.see().time,
+                  decoder.see().landmark_count + decoder.see().player_count + (decoder.see().has_ball ? 1 : 0));
+        break;
+      case MessageType::Hear: {
+        const auto& h = decoder.hear();
+        wm.update_hear(h);
+        fwm.update_hear(h);
+        if (h.sender == protocol::HearMessage::Sender::Referee) {
+          log.text(LogLevel::Info, "referee", h.text);
+          if (h.has_play_mode && h.play_mode == PlayMode::TimeOver) game_over = true;
+        }
+        break;
+      }
+      case MessageType::Fullstate:
+        fwm.update_fullstate(decoder.fullstate());
+        break;
+      case MessageType::ChangePlayerType:
+        wm.update_change_player_type(decoder.change_player_type());
+        break;
+      case MessageType::Think:
+        if (timing.on_think(t)) pending = DecisionTrigger::Think;
+        else send("(done)");  // every think needs its done, even a repeated one
+        break;
+      case MessageType::Error:
+        ++summary.errors;
+        log.text(LogLevel::Warn, "server", msg);
+        console(LogLevel::Warn, "%s", "server replied " + std::string(msg));
+        break;
+      case MessageType::Warning:
+        log.text(LogLevel::Info, "server", msg);
+        console(LogLevel::Info, "%s", "server replied " + std::string(msg));
+        break;
+      case MessageType::Malformed:
+      case MessageType::Unknown:
+        ++summary.parse_failures;
+        log.write(LogLevel::Warn, "parse", "%s", std::string(decoder.last_error()).c_str());
+        log.text(LogLevel::Warn, "parse", msg);
+        console(LogLevel::Info, "%s", "could not parse a message: " + std::string(decoder.last_error()));
+        break;
+      default:
+        log.text(LogLevel::Debug, "recv", msg, 120);
+        break;
+    }
+  }
+
+  void decide(DecisionTrigger trigger) {
+    const double start = now_ms();
+    wm.prepare_decision();
+    if (fwm.has_data()) fwm.prepare_decision();
+    CommandSet cmds;
+    const double budget = synch ? 50.0 : std::max(5.0, params.server.simulator_step - 25.0 - timing.see_wait_ms());
+    DecisionInput in{wm.state(), fwm.has_data() ? &fwm.state() : nullptr, budget};
+    try {
+      dm.decide(in, cmds);
+    } catch (const std::exception& e) {
+      cmds.clear();
+      log.write(LogLevel::Error, "decide", "decision maker threw: %s", e.what());
+    } catch (...) {
+      cmds.clear();
+      log.write(LogLevel::Error, "decide", "decision maker threw");
+    }
+    LegalityContext ctx;
+    ctx.protocol_version = opt.version;
+    ctx.goalie = opt.goalie;
+    ctx.self_unum = unum;
+    ctx.frozen = frozen;
+    ctx.arm_movable = arm_movable;
+    ctx.limits = limits_from(params.server);
+    if (const auto r = legalize(cmds, ctx); r.changed())
+      log.write(LogLevel::Debug, "command", "legalized: %d clipped, %d dropped", r.clipped, r.dropped);
+    auto enc = protocol::encode_commands(cmds, ctx.limits, tx, synch);
+    if (!enc.ok) {
+      log.write(LogLevel::Error, "command", "encode failed: %.*s", static_cast<int>(enc.error.size()), enc.error.data());
+      cmds.clear();
+      enc = protocol::encode_commands(cmds, ctx.limits, tx, synch);
+    }
+    const std::string_view text = text_of(enc, tx);
+    if (!text.empty()) send(text);
+    tracker.on_sent(cmds);
+    sent_since_sense = cmds;
+    const double end = now_ms();
+    timing.on_decided(end, trigger);
+    log.write(LogLevel::Debug, "decide", "%s %.2fms: %.*s",
+              trigger == DecisionTrigger::Think ? "think" : trigger == DecisionTrigger::See ? "see" : "deadline",
+              end - start, static_cast<int>(text.size()), text.data());
+  }
+
+  int loop() {
+    double last_message = now_ms();
+    const double silence_ms = opt.server_wait_seconds * 1000.0;
+    for (;;) {
+      const double t = now_ms();
+      double wait = silence_ms - (t - last_message);
+      if (pending != DecisionTrigger::None) wait = 0;  // drain what is queued, then decide
+      else if (const auto d = timing.deadline_ms()) wait = std::min(wait, std::max(0.0, *d - t));
+      if (wait < 0) wait = 0;
+      std::size_t n = 0;
+      const auto st = client.receive(rx, n, wait);
+      if (st == UdpClient::Recv::Stopped) {
+        log.write(LogLevel::Info, "system", "signal %d: leaving", client.stop_signal());
+        send_bye();
+        return kExitOk;
+      }
+      if (st == UdpClient::Recv::Error) {
+        console(LogLevel::Error, "receive failed: %s", client.last_error());
+        return kExitServerLost;
+      }
+      const double now = now_ms();
+      if (st == UdpClient::Recv::Message) {
+        last_message = now;
+        handle({rx.data(), n}, now);
+        if (game_over) {
+          log.write(LogLevel::Info, "system", "time_over: bye");
+          send_bye();
+          return kExitOk;
+        }
+        continue;
+      }
+      // Timeout: the socket is empty.
+      if (pending != DecisionTrigger::None) {
+        const auto trig = pending;
+        pending = DecisionTrigger::None;
+        decide(trig);
+      } else if (timing.deadline_reached(now)) {
+        decide(DecisionTrigger::Deadline);
+      } else if (now - last_message >= silence_ms) {
+        console(LogLevel::Warn, "%s", "no message from the server for " + std::to_string(static_cast<int>(opt.server_wait_seconds)) +
+                                          " s; leaving");
+        log.write(LogLevel::Warn, "system", "server silent: leaving");
+        return kExitServerLost;
+      }
+    }
+  }
+
+  int run() {
+    const int c = connect();
+    if (c >= 0) return finish(c);
+    wm.set_identity(side, unum, opt.goalie, opt.team);
+    fwm.set_identity(side, unum, opt.goalie, opt.team);
+    if (!opt.log_dir.empty()) {
+      const std::string err = log.open(opt.log_dir, opt.team + "-" + std::to_string(unum) + ".log", opt.log_level);
+      if (!err.empty()) console(LogLevel::Warn, "%s", err);
+    }
+    log.write(LogLevel::Info, "system", "connected as %c %d (%s), server port %d", side_char(side), unum,
+              opt.goalie ? "goalie" : "player", client.peer_port());
+    return finish(loop());
+  }
+};
+
+PlayerSession::PlayerSession(const PlayerOptions& options, DecisionMaker& decision_maker)
+    : impl_(std::make_unique<Impl>(options, decision_maker)) {}
+PlayerSession::~PlayerSession() = default;
+int PlayerSession::run() { return impl_->run(); }
+const RunSummary& PlayerSession::summary() const { return impl_->summary; }
+std::string PlayerSession::who() const { return impl_->unum > 0 ? std::to_string(impl_->unum) : "?"; }
+
+}  // namespace fullback::agent
