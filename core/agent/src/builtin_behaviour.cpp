@@ -105,6 +105,11 @@ bool go_to(const WorldState& wm, Vec2 target, double tolerance, double power, Co
   return true;
 }
 
+/// Turns towards `target` unless already facing it within a few degrees (no idle turning).
+void face(const WorldState& wm, Vec2 target, CommandSet& out) {
+  if (angle_diff_deg((target - wm.self.pos).dir_deg(), wm.self.body) > 15.0) out.body = turn_to(wm, target);
+}
+
 /// A kick that sends the ball towards `target` at `speed` m/cycle (as far as the kick allows).
 Kick kick_to(const WorldState& wm, Vec2 target, double speed) {
   const PlayerType& t = self_type(wm);
@@ -187,6 +192,12 @@ void BuiltinBehaviour::decide(const DecisionInput& in, CommandSet& out) {
   decide_neck_and_view(wm, out);
 }
 
+bool BuiltinBehaviour::needs_move(const WorldState& wm, Vec2 target) const {
+  if (step_ - last_move_step_ <= 5) return false;  // let the server and our model catch up
+  if (wm.self.pos_count >= kNeverSeen) return step_ - last_move_step_ > 30;
+  return wm.self.pos.dist(target) > 1.0;
+}
+
 void BuiltinBehaviour::decide_body(const WorldState& wm, CommandSet& out) {
   const Situation s = situation_of(wm);
   const PlayerType& t = self_type(wm);
@@ -201,11 +212,11 @@ void BuiltinBehaviour::decide_body(const WorldState& wm, CommandSet& out) {
       else if (wm.play_mode == PlayMode::Goal_r) kicker = Side::Left;
       else if (wm.time > 0) kicker = Side::Right;  // second half: the right side kicks off
       const Vec2 target = kick_off_position(wm.self.unum, kicker == wm.self.side);
-      if ((wm.self.pos_count > 0 || wm.self.pos.dist(target) > 0.5) && step_ - last_move_step_ > 5) {
+      if (needs_move(wm, target)) {
         out.body = Move{target.x, target.y};
         last_move_step_ = step_;
-      } else if (angle_diff_deg((wm.ball.pos - wm.self.pos).dir_deg(), wm.self.body) > 10.0) {
-        out.body = turn_to(wm, wm.ball.pos_valid() ? wm.ball.pos : Vec2{0, 0});
+      } else {
+        face(wm, wm.ball.pos_valid() ? wm.ball.pos : Vec2{0, 0}, out);
       }
       return;
     }
@@ -234,7 +245,7 @@ void BuiltinBehaviour::decide_body(const WorldState& wm, CommandSet& out) {
         target = wm.ball.pos + (wm.self.pos - wm.ball.pos).with_length(10.0);
       target.x = std::clamp(target.x, -51.0, 51.0);
       target.y = std::clamp(target.y, -33.0, 33.0);
-      if (!go_to(wm, target, 1.5, dash_power(wm, false), out)) out.body = turn_to(wm, wm.ball.pos);
+      if (!go_to(wm, target, 1.5, dash_power(wm, false), out)) face(wm, wm.ball.pos, out);
       return;
     }
     case Situation::PlayOn:
@@ -257,7 +268,7 @@ void BuiltinBehaviour::decide_body(const WorldState& wm, CommandSet& out) {
   }
   Vec2 home = play_position(wm.self.unum, wm.ball.pos);
   if (wm.offside_line_count < 20) home.x = std::min(home.x, wm.offside_line_x - 1.0);
-  if (!go_to(wm, home, 2.0, dash_power(wm, false), out)) out.body = turn_to(wm, wm.ball.pos);
+  if (!go_to(wm, home, 2.0, dash_power(wm, false), out)) face(wm, wm.ball.pos, out);
 }
 
 void BuiltinBehaviour::decide_goalie(const WorldState& wm, CommandSet& out) {
@@ -270,11 +281,11 @@ void BuiltinBehaviour::decide_goalie(const WorldState& wm, CommandSet& out) {
       return;
     case Situation::BeforeKickOff: {
       const Vec2 target = kick_off_position(1, false);
-      if ((wm.self.pos_count > 0 || wm.self.pos.dist(target) > 0.5) && step_ - last_move_step_ > 5) {
+      if (needs_move(wm, target)) {
         out.body = Move{target.x, target.y};
         last_move_step_ = step_;
-      } else if (std::fabs(normalize_deg(wm.self.body)) > 10.0) {
-        out.body = turn_to(wm, {0, 0});
+      } else {
+        face(wm, {0, 0}, out);
       }
       return;
     }
@@ -322,7 +333,7 @@ void BuiltinBehaviour::decide_goalie(const WorldState& wm, CommandSet& out) {
   Vec2 target = kOurGoal + (ball - kOurGoal).with_length(std::clamp(ball.dist(kOurGoal) * 0.12, 1.5, 5.0));
   target.x = std::max(target.x, -51.5);
   target.y = std::clamp(target.y, -6.0, 6.0);
-  if (!go_to(wm, target, 1.0, dash_power(wm, false), out)) out.body = turn_to(wm, ball);
+  if (!go_to(wm, target, 1.0, dash_power(wm, false), out)) face(wm, ball, out);
 }
 
 void BuiltinBehaviour::decide_neck_and_view(const WorldState& wm, CommandSet& out) const {

@@ -248,6 +248,15 @@ struct PlayerSession::Impl {
     const double start = now_ms();
     wm.prepare_decision();
     if (fwm.has_data()) fwm.prepare_decision();
+    if (log.enabled(LogLevel::Debug)) {
+      const WorldState& w = wm.state();
+      log.write(LogLevel::Debug, "world", "%s valid=%d mode=%s self=(%.2f,%.2f) body=%.1f neck=%.1f count=%d stamina=%.0f "
+                "ball=(%.2f,%.2f) v=(%.2f,%.2f) count=%d dist=%.2f kickable=%d players=%d",
+                w.source == WorldSource::Noisy ? "wm" : "fwm", w.valid ? 1 : 0, std::string(play_mode_name(w.play_mode)).c_str(),
+                w.self.pos.x, w.self.pos.y, w.self.body, w.self.neck, w.self.pos_count, w.self.stamina, w.ball.pos.x,
+                w.ball.pos.y, w.ball.vel.x, w.ball.vel.y, w.ball.pos_count, w.self.ball_dist, w.self.kickable ? 1 : 0,
+                w.player_count);
+    }
     CommandSet cmds;
     const double budget = synch ? 50.0 : std::max(5.0, params.server.simulator_step - 25.0 - timing.see_wait_ms());
     DecisionInput in{wm.state(), fwm.has_data() ? &fwm.state() : nullptr, budget};

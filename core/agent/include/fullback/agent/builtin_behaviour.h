@@ -15,6 +15,8 @@ class BuiltinBehaviour final : public DecisionMaker {
   void decide_body(const WorldState& wm, CommandSet& out);
   void decide_goalie(const WorldState& wm, CommandSet& out);
   void decide_neck_and_view(const WorldState& wm, CommandSet& out) const;
+  /// Before kick-off: move when away from `target`, or now and then while our position is unknown.
+  bool needs_move(const WorldState& wm, Vec2 target) const;
 
   int step_ = 0;                  ///< decisions made; advances also while the cycle is frozen
   int last_move_step_ = -100;
