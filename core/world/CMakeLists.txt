@@ -10,15 +10,9 @@ add_library(fullback_world STATIC
   src/self_motion.cpp
   src/world_model.cpp
   src/fullstate_world_model.cpp
+  src/accuracy_recorder.cpp
 )
 add_library(Fullback::world ALIAS fullback_world)
 set_target_properties(fullback_world PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fullback_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fullback_world PUBLIC fullback_sdk PRIVATE fullback_warnings)
-# Only the message structs are used; link the protocol library once it exists.
-if(TARGET fullback_protocol)
-  target_link_libraries(fullback_world PUBLIC fullback_protocol)
-else()
-  target_include_directories(fullback_world PUBLIC ${PROJECT_SOURCE_DIR}/core/protocol/include)
-endif()
-target_link_libraries(fullback_world PUBLIC Eigen3::Eigen)
+target_link_libraries(fullback_world PUBLIC fullback_protocol fullback_sdk Eigen3::Eigen PRIVATE fullback_warnings)

@@ -1,5 +1,5 @@
 #pragma once
-// Global positions of the server's landmarks (protocol.md §6.1.2) and of the four lines.
+// Landmark positions (from the protocol table) and the pitch lines with their outward normals.
 #include <fullback/protocol/messages.h>
 #include <fullback/sdk/geom/vector2.h>
 
