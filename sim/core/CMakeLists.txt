@@ -1,0 +1,11 @@
+# fullback_sim_core: rcssserver 19 physics, referee and the in-process Simulator.
+add_library(fullback_sim_core STATIC
+  src/simulator.cpp
+)
+add_library(Fullback::sim_core ALIAS fullback_sim_core)
+set_target_properties(fullback_sim_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(fullback_sim_core
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(fullback_sim_core PUBLIC fullback_sdk PRIVATE fullback_warnings)
+target_compile_features(fullback_sim_core PUBLIC cxx_std_20)

@@ -1,0 +1,83 @@
+#pragma once
+// One player as the simulator stores it: plain values, global frame, angles in degrees.
+#include <cstdint>
+
+#include <fullback/sdk/geom/vector2.h>
+#include <fullback/sdk/types.h>
+
+namespace fullback::sim {
+
+/// sense_body / fullstate counters (protocol.md §7.4).
+struct CommandCounters {
+  int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0;
+  int change_view = 0, say = 0, change_focus = 0, tackle = 0, point_to = 0;
+};
+
+/// A dash received this cycle, one entry per leg; executed at the start of the next step.
+struct PendingLeg {
+  bool used = false;        ///< the leg already got a dash (or a turn/move/tackle) this cycle
+  bool dash = false;        ///< a dash is queued for this leg
+  double power = 0;         ///< already clipped to [min_dash_power, max_dash_power]
+  double dir = 0;           ///< degrees, clipped and rounded to dash_angle_step
+};
+
+struct Player {
+  Side side = Side::Neutral;
+  int unum = 0;
+  bool enabled = false;     ///< connected and not sent off
+  bool goalie = false;
+  int type = 0;             ///< heterogeneous type id
+
+  Vec2 pos;
+  Vec2 vel;
+  Vec2 accel;
+  double body = 0;          ///< committed global body direction
+  double neck = 0;          ///< committed neck angle relative to the body
+  double body_next = 0;     ///< turn target, committed at the next step
+  double neck_next = 0;
+
+  double stamina = 8000;
+  double effort = 1;
+  double recovery = 1;
+  double capacity = 130600;
+
+  ViewWidth view_width = ViewWidth::Normal;
+  ViewQuality view_quality = ViewQuality::High;
+  double focus_dist = 0;    ///< v18 focus point, relative to the head
+  double focus_dir = 0;
+
+  int arm_timer = 20;       ///< steps since the last pointto; points while < point_to_duration
+  Vec2 arm_target;          ///< global point
+  bool arm_pointing(int point_to_duration) const { return arm_timer < point_to_duration; }
+
+  CommandCounters counts;
+  PendingLeg leg_l, leg_r;
+  bool body_done = false;   ///< a body command was accepted this cycle (§5.4)
+  bool neck_done = false;   ///< a turn_neck was accepted this cycle
+
+  int kick_cycles = 0;      ///< 1 after a kick: the `k` flag of the next cycle
+  int dash_cycles = 0;      ///< 1 after a dash: "dashed" for the foul rule
+  int tackle_cycles = 0;    ///< > 0: frozen after a tackle, `t` flag
+  int foul_cycles = 0;      ///< > 0: frozen after being foul-charged, `f` flag
+  int catch_ban = 0;        ///< goalie: steps until the next catch is allowed
+  int goalie_moves = 0;     ///< moves done since the last catch
+  bool kicked = false;      ///< kicked (or tried to) this cycle
+  bool tackled = false;     ///< tackled this cycle
+  bool foul_charged = false;
+
+  Card card = Card::None;
+  int yellow_cards = 0;
+
+  int hear_capacity_our = 1;   ///< hearing capacity for teammates' messages (§11)
+  int hear_capacity_opp = 1;
+
+  // Collisions in the last step (sense_body `(collision ...)`).
+  bool collided_ball = false;
+  bool collided_player = false;
+  bool collided_post = false;
+
+  bool tackling() const { return tackle_cycles > 0; }
+  bool frozen() const { return tackle_cycles > 0 || foul_cycles > 0; }
+};
+
+}  // namespace fullback::sim
