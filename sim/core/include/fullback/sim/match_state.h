@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 
+#include <fullback/sdk/geom/vector2.h>
 #include <fullback/sdk/types.h>
 #include <fullback/sim/ball_state.h>
 #include <fullback/sim/player_state.h>
@@ -27,6 +28,9 @@ struct MatchState {
   std::array<Player, kPlayerSlots> players{};
 
   int ball_holder = kNoPlayer;  ///< goalie holding the ball (free kick after a catch)
+  Side kick_off_side = Side::Left;  ///< side entitled to the current/next restart (Neutral: drop ball)
+  Vec2 wind;                    ///< wind vector (physics.md §3.1), reversed at half time
+  double wind_rand = 0;
   RefereeState referee;
 
   Player& player(Side side, int unum) { return players[player_index(side, unum)]; }

@@ -55,15 +55,14 @@ struct Player {
   bool body_done = false;   ///< a body command was accepted this cycle (§5.4)
   bool neck_done = false;   ///< a turn_neck was accepted this cycle
 
-  int kick_cycles = 0;      ///< 1 after a kick: the `k` flag of the next cycle
-  int dash_cycles = 0;      ///< 1 after a dash: "dashed" for the foul rule
+  int kick_cycles = -1;     ///< 1 at a kick, -1 per step; >= 0: the `k` flag (kicked())
+  int dash_cycles = -1;     ///< 1 at a dash, -1 per step; >= 0: dashed this or last cycle
   int tackle_cycles = 0;    ///< > 0: frozen after a tackle, `t` flag
   int foul_cycles = 0;      ///< > 0: frozen after being foul-charged, `f` flag
   int catch_ban = 0;        ///< goalie: steps until the next catch is allowed
   int goalie_moves = 0;     ///< moves done since the last catch
-  bool kicked = false;      ///< kicked (or tried to) this cycle
-  bool tackled = false;     ///< tackled this cycle
-  bool foul_charged = false;
+  bool kick_fault = false;  ///< the kick of this cycle missed (sensor state)
+  bool tackle_fault = false;
 
   Card card = Card::None;
   int yellow_cards = 0;
@@ -71,12 +70,17 @@ struct Player {
   int hear_capacity_our = 1;   ///< hearing capacity for teammates' messages (§11)
   int hear_capacity_opp = 1;
 
-  // Collisions in the last step (sense_body `(collision ...)`).
+  // Collisions shown in the sense_body after the last step (`(collision ...)`): those of the
+  // step plus those caused between the steps before it (catch, trainer moves, set-play clearing).
   bool collided_ball = false;
   bool collided_player = false;
   bool collided_post = false;
+  std::uint8_t pending_collisions = 0;  ///< bit 0 ball, bit 1 player: caused since the last step
 
+  bool kicked() const { return kick_cycles >= 0; }
+  bool dashed() const { return dash_cycles >= 0; }
   bool tackling() const { return tackle_cycles > 0; }
+  bool foul_charged() const { return foul_cycles > 0; }
   bool frozen() const { return tackle_cycles > 0 || foul_cycles > 0; }
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-// What the referees remember between steps (physics.md §12). Plain values.
+// What the referees remember between steps (physics.md §12), one block per referee. Plain
+// values: players are referred to by their slot index in MatchState::players.
 #include <array>
 #include <cstdint>
 
@@ -10,56 +11,72 @@ namespace fullback::sim {
 
 inline constexpr int kNoPlayer = -1;
 
+struct TimeRefereeState {
+  int half_time_count = 0;          ///< halves finished so far
+};
+
+struct BallStuckState {
+  Vec2 last_ball_pos;
+  int counter = 0;
+};
+
 struct OffsideCandidate {
-  int player = kNoPlayer;   ///< index into MatchState::players
-  Vec2 mark;                ///< where the free kick would be taken (line x, own y)
+  int player = kNoPlayer;
+  Vec2 mark;                        ///< (offside line x, player's y)
+};
+
+struct OffsideState {
+  std::array<OffsideCandidate, 11> candidates{};
+  int candidate_count = 0;
+  int last_kick_time = -1;
+  int last_kick_stoppage = -1;
+  double last_kick_accel = 0;
+  Side last_kicker_side = Side::Neutral;
+  Vec2 offside_pos;
+  int after_offside_steps = 0;
+};
+
+struct FreeKickState {
+  bool kick_taken = false;          ///< a set-play kick was taken and nobody else touched since
+  int kick_taker = kNoPlayer;
+  int kick_taker_dashes = 0;        ///< the taker's dash count at the set-play kick
+  int goal_kick_count = 0;
+  int timer = -1;                   ///< steps left before a drop ball
+  int after_fault_steps = 0;
+};
+
+struct TouchState {
+  int last_touched = kNoPlayer;     ///< last toucher for ball-out decisions
+  int last_touched_time = -1;
+  double last_touched_accel = 0;
+  int last_indirect_kicker = kNoPlayer;
+  bool indirect_mode = false;
+  int after_goal_steps = 0;
+  Vec2 prev_ball_pos;
+};
+
+struct CatchRefereeState {
+  bool left_touched = false;        ///< touches since the last step's analysis
+  bool right_touched = false;
+  int last_back_passer = kNoPlayer;
+  int before_last_back_passer = kNoPlayer;
+  int last_back_passer_time = -1;
+  int after_back_pass_steps = 0;
+  int after_catch_fault_steps = 0;
+};
+
+struct FoulRefereeState {
+  int after_foul_steps = 0;
 };
 
 struct RefereeState {
-  // Last toucher for ball-out decisions (cleared when leaving play_on).
-  int last_toucher = kNoPlayer;
-  double last_touch_strength = -1;  ///< strongest kick in the current cycle wins
-  int last_touch_time = -1;
-  int last_touch_stoppage = -1;
-
-  // Touches in the current cycle (offside, back pass, free-kick fault).
-  bool kick_this_cycle_l = false;
-  bool kick_this_cycle_r = false;
-  int kicks_this_cycle = 0;
-
-  // Back pass: who kicked last among the two teams.
-  Side last_kick_side = Side::Neutral;
-  int last_kicker = kNoPlayer;
-  int last_kick_time = -1;
-  Side prev_kick_side = Side::Neutral;   ///< side of the kick before the last one
-
-  // Timers.
-  int after_goal_steps = -1;        ///< steps since the goal, -1 when no goal pending
-  int infringement_steps = -1;      ///< steps since an offside/fault/back pass/foul call
-  int set_play_steps = 0;           ///< steps spent in the current set play (drop ball after drop_ball_time)
-  PlayMode infringement_restart = PlayMode::PlayOn;  ///< mode that follows the infringement
-
-  // Free kick fault: the taker of the last set-play kick.
-  int set_play_kicker = kNoPlayer;
-  bool set_play_kicker_dashed = false;
-
-  // Ball stuck.
-  Vec2 stuck_ref;
-  int stuck_steps = 0;
-
-  // Offside.
-  std::array<OffsideCandidate, 11> offside_candidates{};
-  int offside_candidate_count = 0;
-  Side offside_candidate_side = Side::Neutral;
-
-  // Indirect free kick: a direct goal does not count until a second player touched the ball.
-  bool indirect = false;
-  int indirect_kicker = kNoPlayer;
-
-  // Kick-off side of the current half and the next one.
-  Side kick_off_side = Side::Left;
-  int half = 1;                     ///< 1-based half index (extra halves continue the count)
-  bool kicked_off_once = false;
+  TimeRefereeState time;
+  BallStuckState stuck;
+  OffsideState offside;
+  FreeKickState free_kick;
+  TouchState touch;
+  CatchRefereeState catch_;
+  FoulRefereeState foul;
 };
 
 }  // namespace fullback::sim
