@@ -1,0 +1,19 @@
+#pragma once
+// A deterministic 11 v 11 "chase and kick" match for determinism tests and the step benchmark:
+// every player turns towards the ball and dashes, and kicks towards the opponent goal when it
+// can; the goalies stay near their goal.
+#include <cstdint>
+
+#include <fullback/sim/simulator.h>
+
+namespace fullback::sim::test {
+
+/// Default server parameters (noise on), 18 generated player types, 22 players placed in a
+/// 4-4-2-like shape, kick-off done.
+Simulator make_scripted_match(std::uint64_t seed, bool with_types = true);
+
+/// Gives every enabled player its commands for this cycle (one body command, sometimes a
+/// turn_neck), as a client would between two steps.
+void command_scripted_players(Simulator& sim);
+
+}  // namespace fullback::sim::test
