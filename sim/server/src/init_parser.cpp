@@ -124,7 +124,7 @@ InitParse<CoachInitRequest> parse_coach_init(std::string_view msg) {
     ++i;
   }
   if (i < n - 1) {
-    if (i + 4 != n || t[i] != "(" || t[i + 1] != "version" || t[i + 3] != ")" || !to_double(t[i + 2], req.version)) {
+    if (i + 5 != n || t[i] != "(" || t[i + 1] != "version" || t[i + 3] != ")" || !to_double(t[i + 2], req.version)) {
       out.error = "illegal_command_form";
       return out;
     }

@@ -1,0 +1,12 @@
+add_executable(sim_server_test
+  command_parser_test.cpp
+  game_log_test.cpp
+  init_parser_test.cpp
+  param_messages_test.cpp
+  sensors_test.cpp
+  server_loopback_test.cpp
+)
+target_link_libraries(sim_server_test PRIVATE fullback_sim_server fullback_warnings GTest::gtest_main)
+target_compile_definitions(sim_server_test PRIVATE
+  FULLBACK_SIM_SERVER_DATA_DIR="${FULLBACK_TEST_DATA_DIR}/sim_server")
+gtest_discover_tests(sim_server_test DISCOVERY_TIMEOUT 30)
