@@ -1,0 +1,2 @@
+add_executable(sim_server_bench server_step_bench.cpp)
+target_link_libraries(sim_server_bench PRIVATE fullback_sim_server fullback_warnings)
