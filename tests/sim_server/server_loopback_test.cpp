@@ -326,3 +326,57 @@ TEST(ServerLoopback, TrainerAndCoach) {
 
 }  // namespace
 }  // namespace fullback::sim::server
+
+namespace fullback::sim::server {
+namespace {
+
+TEST(ServerLoopback, NormalModeTimingByeAndReconnect) {
+  RunningServer rs(make_config({}));
+  const auto port = rs.server().player_port();
+  UdpTestClient c(port);
+  c.send("(init ProtoL (version 19))");
+  ASSERT_TRUE(c.recv_until("(ok synch_see)", 2000));
+  // Real-time cycles of 100 ms: sense_body each cycle, the see right after it.
+  const auto t0 = std::chrono::steady_clock::now();
+  int sense = 0, see = 0;
+  std::string last;
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(1000)) {
+    auto m = c.recv(200);
+    if (!m) continue;
+    if (m->rfind("(sense_body", 0) == 0) ++sense;
+    if (m->rfind("(see ", 0) == 0) {
+      ++see;
+      EXPECT_EQ(last.rfind("(sense_body", 0), 0u) << "see not right after sense_body";
+    }
+    last = *m;
+  }
+  EXPECT_GE(sense, 7);
+  EXPECT_LE(sense, 12);
+  EXPECT_GE(see, sense / 2 - 1);
+  // bye: nothing more arrives, not even for a later command (protocol/v19_bye.txt).
+  c.send("(bye)");
+  while (c.recv(150)) {}
+  c.send("(turn 30)");
+  EXPECT_FALSE(c.recv(300).has_value());
+  // reconnect from a new socket takes the slot back without resending the parameters.
+  UdpTestClient r(port);
+  r.send("(reconnect ProtoL 1)");
+  auto m = r.recv(2000);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(*m, "(reconnect l before_kick_off)");
+  auto next = r.recv(2000);
+  ASSERT_TRUE(next);
+  EXPECT_EQ(next->rfind("(sense_body", 0), 0u) << *next;
+  r.send("(turn 30)");
+  auto sb = r.recv_until("(sense_body", 2000);
+  ASSERT_TRUE(sb);
+  sb = r.recv_until("(sense_body", 2000);
+  ASSERT_TRUE(sb);
+  EXPECT_NE(sb->find("(turn 1)"), std::string::npos) << *sb;
+  rs.stop();
+  ASSERT_EQ(rs.server().result().disconnects.size(), 1u);
+  EXPECT_EQ(rs.server().result().end_reason, "stopped");
+}
+
+}  // namespace
+}  // namespace fullback::sim::server
