@@ -30,7 +30,8 @@ bool GameLog::open(const std::string& path, const GameParams& gp, int seed_used,
     error = "cannot open game log file '" + path + "' for writing";
     return false;
   }
-  std::fputs("ULG5\n", file_);
+  version_ = gp.server.game_log_version >= 6 ? 6 : 5;
+  std::fputs(version_ == 6 ? "ULG6\n" : "ULG5\n", file_);
   buf_.clear();
   write_server_param(buf_, gp.server, 19);
   put_line(buf_);
@@ -59,7 +60,8 @@ void GameLog::write_msg(int time, int board, std::string_view text) {
   put_line(buf_);
 }
 
-void GameLog::format_show(TextBuffer& out, const MatchState& st, const GameParams& gp, const LogPlayerExtras* extras) {
+void GameLog::format_show(TextBuffer& out, const MatchState& st, const GameParams& gp, const LogPlayerExtras* extras,
+                          int version) {
   constexpr double kPrec = 0.0001, kDirPrec = 0.001;
   out.put("(show ").put_int(st.time).put(" ((b) ");
   out.put_num(q(st.ball.pos.x, kPrec)).put(' ').put_num(q(st.ball.pos.y, kPrec)).put(' ');
@@ -89,13 +91,12 @@ void GameLog::format_show(TextBuffer& out, const MatchState& st, const GameParam
     out.put(' ').put_num(q(pos.x, kPrec)).put(' ').put_num(q(pos.y, kPrec));
     out.put(' ').put_num(q(p.vel.x, kPrec)).put(' ').put_num(q(p.vel.y, kPrec));
     out.put(' ').put_num(q(p.body, kDirPrec)).put(' ').put_num(q(p.neck, kDirPrec));
-    if (p.enabled && p.arm_pointing(gp.server.point_to_duration)) {
-      const Vec2 rel = p.arm_target - p.pos;
-      out.put(' ').put_num(q(rel.length(), kPrec)).put(' ').put_num(q(rel.dir_deg() - p.body - p.neck, kDirPrec));
-    }
+    if (p.enabled && p.arm_pointing(gp.server.point_to_duration))  // the global point aimed at
+      out.put(' ').put_num(q(p.arm_target.x, kPrec)).put(' ').put_num(q(p.arm_target.y, kPrec));
     out.put(" (v ").put(p.view_quality == ViewQuality::Low ? "l " : "h ");
-    out.put_num(visible_angle_deg(p.view_width, gp.server.visible_angle));
-    out.put(") (s ").put_num(p.stamina).put(' ').put_num(p.effort).put(' ').put_num(p.recovery).put(' ');
+    out.put_num(visible_angle_deg(p.view_width, gp.server.visible_angle)).put(')');
+    if (version >= 6) out.put(" (fp ").put_num(q(p.focus_dist, kPrec)).put(' ').put_num(q(p.focus_dir, kPrec)).put(')');
+    out.put(" (s ").put_num(p.stamina).put(' ').put_num(p.effort).put(' ').put_num(p.recovery).put(' ');
     out.put_num(p.capacity).put(')');
     const LogPlayerExtras* ex = extras ? &extras[i] : nullptr;
     if (p.enabled && ex && ex->attention_side != Side::Neutral)
@@ -104,7 +105,9 @@ void GameLog::format_show(TextBuffer& out, const MatchState& st, const GameParam
     out.put(" (c ").put_int(c.kick).put(' ').put_int(c.dash).put(' ').put_int(c.turn).put(' ');
     out.put_int(c.catch_).put(' ').put_int(c.move).put(' ').put_int(c.turn_neck).put(' ');
     out.put_int(c.change_view).put(' ').put_int(c.say).put(' ').put_int(c.tackle).put(' ');
-    out.put_int(c.point_to).put(' ').put_int(ex ? ex->attention_count : 0).put("))");
+    out.put_int(c.point_to).put(' ').put_int(ex ? ex->attention_count : 0);
+    if (version >= 6) out.put(' ').put_int(c.change_focus);
+    out.put("))");
   }
   out.put(')');
 }
@@ -130,7 +133,7 @@ void GameLog::write_step(const MatchState& st, const GameParams& gp, std::string
     put_line(buf_);
   }
   buf_.clear();
-  format_show(buf_, st, gp, extras);
+  format_show(buf_, st, gp, extras, version_);
   put_line(buf_);
 }
 

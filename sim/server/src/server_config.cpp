@@ -26,7 +26,7 @@ std::string server_usage() {
          "  server::connect_wait=N server::kick_off_wait=N server::game_over_wait=N\n"
          "  server::half_time=S server::nr_normal_halfs=H server::nr_extra_halfs=E\n"
          "  server::fullstate_l=true server::fullstate_r=true\n"
-         "  server::game_logging=false  no .rcg game log (ULG5 text format)\n"
+         "  server::game_logging=false  no .rcg game log (ULG6 text; game_log_version=5 for ULG5)\n"
          "  player::random_seed=N       reproducible heterogeneous player types\n"
          "Booleans accept true/false/on/off/1/0; -server::x=y and --server::x=y work too.\n"
          "\n"

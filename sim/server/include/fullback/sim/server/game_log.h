@@ -1,5 +1,6 @@
 #pragma once
-// rcssserver text game log, version 5 ("ULG5"): parameter headers, then (playmode ...),
+// rcssserver text game log, version 6 ("ULG6", or 5 with server::game_log_version=5):
+// parameter headers, then (playmode ...),
 // (team ...) and (msg ...) lines when they change and one (show ...) line per step, so
 // rcssmonitor / soccerwindow2 can replay the match.
 #include <cstdio>
@@ -37,12 +38,15 @@ class GameLog {
   void write_msg(int time, int board, std::string_view text);
 
   /// One show line (without newline), exposed for tests.
-  static void format_show(TextBuffer& out, const MatchState& st, const GameParams& gp, const LogPlayerExtras* extras);
+  /// version 6 adds (fp dist dir) and the change_focus count.
+  static void format_show(TextBuffer& out, const MatchState& st, const GameParams& gp, const LogPlayerExtras* extras,
+                          int version);
 
  private:
   void put_line(const TextBuffer& b);
 
   std::FILE* file_ = nullptr;
+  int version_ = 6;
   TextBuffer buf_;
   int last_mode_ = -1;
   int last_score_l_ = -1, last_score_r_ = -1;
