@@ -1,0 +1,24 @@
+# fullback_plugin_host: loads plugin .so files (Boost.DLL, in one source file), reads team and
+# role TOML files, and runs a role's plugins as the player's DecisionMaker.
+add_library(fullback_plugin_host STATIC
+  src/load_error.cpp
+  src/plugin_registry.cpp
+  src/team_config.cpp
+  src/plugin_decision_maker.cpp
+)
+add_library(Fullback::plugin_host ALIAS fullback_plugin_host)
+target_include_directories(fullback_plugin_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# DecisionMaker: link the agent module when it has a target, else use its contract header.
+if(TARGET fullback_agent)
+  target_link_libraries(fullback_plugin_host PUBLIC fullback_agent)
+else()
+  target_include_directories(fullback_plugin_host PUBLIC ${PROJECT_SOURCE_DIR}/core/agent/include)
+endif()
+target_link_libraries(fullback_plugin_host
+  PUBLIC fullback_sdk
+  PRIVATE fullback_warnings Boost::headers tomlplusplus::tomlplusplus)
+# std::filesystem types in Boost.DLL, so nothing from Boost needs linking (plugin-design.md §2.3).
+target_compile_definitions(fullback_plugin_host PRIVATE
+  BOOST_DLL_USE_STD_FS
+  FULLBACK_BUILD_PLUGIN_DIR="${FULLBACK_PLUGIN_OUTPUT_DIR}"
+  FULLBACK_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/fullback/plugins")

@@ -1,0 +1,82 @@
+#pragma once
+// Team and role configuration, read from TOML. A team file names the team, the server, the
+// eleven players and their roles, where plugins are found and how to log. A role says which
+// plugin fills each slot (move, kick, view), with its parameter table and the world it decides
+// on, plus named predictors. Every error names file:line:column.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fullback/sdk/plugin_params.h>
+#include <fullback/sdk/world_state.h>
+
+namespace fullback::host {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Slot : std::uint8_t { Move, Kick, View };
+std::string_view slot_name(Slot s);
+
+struct SlotConfig {
+  std::string plugin;          ///< name ("starter_kick") or path to a .so
+  SourcePos plugin_pos;        ///< where `plugin = ...` was written
+  WorldSource world = WorldSource::Noisy;
+  SourcePos world_pos;         ///< where the world was chosen (the slot or the team's [worlds])
+  double budget_share = 0.0;   ///< share of the cycle budget; 0 = the slot's default
+  Params params;               ///< the slot's [<slot>.params] table
+};
+
+struct PredictorConfig {
+  std::string name;            ///< what behaviours ask the PluginContext for
+  std::string plugin;
+  SourcePos plugin_pos;
+  Params params;
+};
+
+struct RoleConfig {
+  std::string name;
+  SourcePos pos;
+  bool goalie = false;
+  std::optional<SlotConfig> move, kick, view;  ///< empty: the host's built-in fallback
+  std::vector<PredictorConfig> predictors;
+  const std::optional<SlotConfig>& slot(Slot s) const { return s == Slot::Move ? move : s == Slot::Kick ? kick : view; }
+};
+
+struct PlayerConfig {
+  int unum = 0;
+  std::string role;
+  SourcePos pos;
+};
+
+struct TeamConfig {
+  std::filesystem::path file;
+  std::string team_name = "Fullback";
+  std::string host = "127.0.0.1";
+  int port = 6000;
+  int coach_port = 6002;
+  int protocol_version = 19;
+  std::vector<PlayerConfig> players;               ///< eleven, by unum
+  std::map<std::string, RoleConfig> roles;
+  std::vector<std::filesystem::path> plugin_paths;  ///< resolved against the team file
+  bool unload_plugins = false;
+  std::filesystem::path log_dir;                    ///< resolved; empty = no log files
+  std::string log_level = "info";
+
+  const PlayerConfig& player(int unum) const;
+  const RoleConfig& role_of(int unum) const;
+  /// The goalie first, then the others by number (the order the launcher starts them).
+  std::vector<int> start_order() const;
+};
+
+/// Reads and validates a team file (and the role files it names). Throws ConfigError.
+TeamConfig load_team_config(const std::filesystem::path& file);
+/// Reads one role file on its own (for tests and tools). Throws ConfigError.
+RoleConfig load_role_file(const std::filesystem::path& file, std::string role_name);
+
+}  // namespace fullback::host

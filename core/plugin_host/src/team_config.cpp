@@ -1,0 +1,343 @@
+#include <fullback/plugin_host/team_config.h>
+
+#include <algorithm>
+#include <set>
+
+#include <toml++/toml.h>
+
+namespace fullback::host {
+
+namespace fs = std::filesystem;
+
+std::string_view slot_name(Slot s) {
+  switch (s) {
+    case Slot::Move: return "move";
+    case Slot::Kick: return "kick";
+    case Slot::View: return "view";
+  }
+  return "?";
+}
+
+const PlayerConfig& TeamConfig::player(int unum) const {
+  for (const auto& p : players)
+    if (p.unum == unum) return p;
+  throw ConfigError(file.string() + ": no player " + std::to_string(unum) + " in [players]");
+}
+
+const RoleConfig& TeamConfig::role_of(int unum) const {
+  const PlayerConfig& p = player(unum);
+  auto it = roles.find(p.role);
+  if (it == roles.end()) throw ConfigError(p.pos.str() + ": player " + std::to_string(unum) + " has unknown role '" + p.role + "'");
+  return it->second;
+}
+
+std::vector<int> TeamConfig::start_order() const {
+  std::vector<int> order;
+  for (const auto& p : players)
+    if (roles.at(p.role).goalie) order.push_back(p.unum);
+  for (const auto& p : players)
+    if (!roles.at(p.role).goalie) order.push_back(p.unum);
+  return order;
+}
+
+namespace {
+
+SourcePos pos_of(const toml::node& n, const std::string& file) {
+  const auto& s = n.source();
+  return SourcePos{s.path ? *s.path : file, static_cast<int>(s.begin.line), static_cast<int>(s.begin.column)};
+}
+
+[[noreturn]] void fail(const SourcePos& p, const std::string& msg) { throw ConfigError(p.str() + ": " + msg); }
+
+toml::table parse_file(const fs::path& file, const SourcePos& referenced_from) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) {
+    if (referenced_from.line > 0) fail(referenced_from, "file not found: " + file.string());
+    throw ConfigError(file.string() + ": file not found");
+  }
+  try {
+    return toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    fail(SourcePos{file.string(), static_cast<int>(e.source().begin.line), static_cast<int>(e.source().begin.column)},
+         std::string(e.description()));
+  }
+}
+
+// Reads one table, remembering the keys it was asked for; finish() rejects the others.
+class TableReader {
+ public:
+  TableReader(const toml::table& t, std::string file, std::string where)
+      : t_(t), file_(std::move(file)), where_(std::move(where)) {}
+  SourcePos pos() const { return pos_of(t_, file_); }
+  SourcePos pos(const toml::node& n) const { return pos_of(n, file_); }
+  const toml::node* node(std::string_view key) {
+    read_.insert(std::string(key));
+    return t_.get(key);
+  }
+  template <class T>
+  std::optional<T> opt(std::string_view key, const char* type_desc) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    if constexpr (std::is_same_v<T, double>) {
+      if (auto v = n->value<double>()) return *v;
+    } else {
+      if (auto v = n->value_exact<T>()) return *v;
+    }
+    fail(pos(*n), "'" + std::string(key) + "' in " + where_ + " must be " + type_desc);
+  }
+  template <class T>
+  T req(std::string_view key, const char* type_desc) {
+    auto v = opt<T>(key, type_desc);
+    if (!v) fail(pos(), "missing key '" + std::string(key) + "' in " + where_);
+    return *v;
+  }
+  const toml::table* table(std::string_view key) {
+    const toml::node* n = node(key);
+    if (!n) return nullptr;
+    if (!n->as_table()) fail(pos(*n), "'" + std::string(key) + "' in " + where_ + " must be a table");
+    return n->as_table();
+  }
+  const toml::array* array(std::string_view key) {
+    const toml::node* n = node(key);
+    if (!n) return nullptr;
+    if (!n->as_array()) fail(pos(*n), "'" + std::string(key) + "' in " + where_ + " must be an array");
+    return n->as_array();
+  }
+  void finish() const {
+    for (const auto& [k, n] : t_) {
+      const std::string key(k.str());
+      if (read_.count(key)) continue;
+      std::string known;
+      for (const auto& r : read_) known += (known.empty() ? "" : ", ") + r;
+      fail(pos(n), "unknown key '" + key + "' in " + where_ + " (known: " + known + ")");
+    }
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  const toml::table& t_;
+  std::string file_;
+  std::string where_;
+  std::set<std::string> read_;
+};
+
+Params params_from_table(const toml::table* t, const std::string& file, const SourcePos& slot_pos) {
+  std::map<std::string, ParamValue, std::less<>> values;
+  if (!t) return Params(std::move(values), "plugin", slot_pos);
+  for (const auto& [k, n] : *t) {
+    ParamValue v;
+    v.where = pos_of(n, file);
+    const std::string key(k.str());
+    if (auto b = n.value_exact<bool>()) v.data = *b;
+    else if (auto i = n.value_exact<std::int64_t>()) v.data = *i;
+    else if (auto d = n.value_exact<double>()) v.data = *d;
+    else if (auto s = n.value_exact<std::string>()) v.data = *s;
+    else if (const auto* arr = n.as_array()) {
+      std::vector<double> xs;
+      for (const auto& el : *arr) {
+        auto x = el.value<double>();
+        if (!x) fail(pos_of(el, file), "parameter '" + key + "': arrays may hold numbers only");
+        xs.push_back(*x);
+      }
+      v.data = std::move(xs);
+    } else {
+      fail(v.where, "parameter '" + key + "': tables are not parameters");
+    }
+    values.emplace(key, std::move(v));
+  }
+  return Params(std::move(values), "plugin", pos_of(*t, file));
+}
+
+std::optional<WorldSource> parse_world(std::string_view s) {
+  if (s == "noisy") return WorldSource::Noisy;
+  if (s == "fullstate") return WorldSource::Fullstate;
+  return std::nullopt;
+}
+
+struct WorldDefaults {
+  WorldSource world[3] = {WorldSource::Noisy, WorldSource::Noisy, WorldSource::Noisy};
+  SourcePos pos[3];
+};
+
+std::string resolve_plugin(const std::string& plugin, const std::string& file) {
+  if (plugin.find('/') == std::string::npos) return plugin;
+  const fs::path p(plugin);
+  return p.is_absolute() ? plugin : (fs::path(file).parent_path() / p).lexically_normal().string();
+}
+
+SlotConfig read_slot(const toml::table& t, const std::string& file, const std::string& where, Slot slot,
+                     const WorldDefaults& defaults) {
+  TableReader r(t, file, where);
+  SlotConfig c;
+  c.plugin = resolve_plugin(r.req<std::string>("plugin", "a string (plugin name or path)"), file);
+  c.plugin_pos = r.pos(*t.get("plugin"));
+  const auto si = static_cast<std::size_t>(slot);
+  c.world = defaults.world[si];
+  c.world_pos = defaults.pos[si];
+  if (auto w = r.opt<std::string>("world", "\"noisy\" or \"fullstate\"")) {
+    const auto ws = parse_world(*w);
+    if (!ws) fail(r.pos(*t.get("world")), "world in " + where + " must be \"noisy\" or \"fullstate\", got \"" + *w + "\"");
+    c.world = *ws;
+    c.world_pos = r.pos(*t.get("world"));
+  }
+  if (auto share = r.opt<double>("budget_share", "a number in (0, 1]")) {
+    if (!(*share > 0.0 && *share <= 1.0)) fail(r.pos(*t.get("budget_share")), "budget_share in " + where + " must be in (0, 1]");
+    c.budget_share = *share;
+  }
+  c.params = params_from_table(r.table("params"), file, r.pos());
+  r.finish();
+  return c;
+}
+
+RoleConfig read_role(const toml::table& t, const std::string& file, const std::string& name, const WorldDefaults& defaults) {
+  const std::string where = "role '" + name + "'";
+  TableReader r(t, file, where);
+  RoleConfig role;
+  role.name = name;
+  role.pos = r.pos();
+  role.goalie = r.opt<bool>("goalie", "true or false").value_or(false);
+  for (Slot s : {Slot::Move, Slot::Kick, Slot::View}) {
+    const std::string key(slot_name(s));
+    if (const toml::table* st = r.table(key)) {
+      auto& dst = s == Slot::Move ? role.move : s == Slot::Kick ? role.kick : role.view;
+      dst = read_slot(*st, file, "[" + key + "] of " + where, s, defaults);
+    }
+  }
+  if (const toml::table* preds = r.table("predictors")) {
+    for (const auto& [k, n] : *preds) {
+      const std::string pname(k.str());
+      const auto* pt = n.as_table();
+      if (!pt) fail(pos_of(n, file), "predictor '" + pname + "' of " + where + " must be a table");
+      TableReader pr(*pt, file, "[predictors." + pname + "] of " + where);
+      PredictorConfig pc;
+      pc.name = pname;
+      pc.plugin = resolve_plugin(pr.req<std::string>("plugin", "a string (plugin name or path)"), file);
+      pc.plugin_pos = pr.pos(*pt->get("plugin"));
+      pc.params = params_from_table(pr.table("params"), file, pr.pos());
+      pr.finish();
+      role.predictors.push_back(std::move(pc));
+    }
+  }
+  r.finish();
+  return role;
+}
+
+}  // namespace
+
+RoleConfig load_role_file(const fs::path& file, std::string role_name) {
+  const toml::table t = parse_file(file, {});
+  return read_role(t, file.string(), role_name, WorldDefaults{});
+}
+
+TeamConfig load_team_config(const fs::path& path) {
+  TeamConfig cfg;
+  cfg.file = path;
+  const std::string file = path.string();
+  const toml::table root = parse_file(path, {});
+  const fs::path base = path.parent_path();
+  TableReader r(root, file, "the team file");
+
+  if (const toml::table* t = r.table("team")) {
+    TableReader tr(*t, file, "[team]");
+    cfg.team_name = tr.opt<std::string>("name", "a string").value_or(cfg.team_name);
+    if (cfg.team_name.empty() || cfg.team_name.size() > 15 || cfg.team_name.find_first_of(" ()\"") != std::string::npos)
+      fail(tr.pos(*t->get("name")), "team name must be 1-15 characters without spaces, quotes or parentheses");
+    tr.finish();
+  }
+  if (const toml::table* t = r.table("server")) {
+    TableReader sr(*t, file, "[server]");
+    cfg.host = sr.opt<std::string>("host", "a string").value_or(cfg.host);
+    cfg.port = static_cast<int>(sr.opt<std::int64_t>("port", "an integer").value_or(cfg.port));
+    cfg.coach_port = static_cast<int>(sr.opt<std::int64_t>("coach_port", "an integer").value_or(cfg.coach_port));
+    cfg.protocol_version = static_cast<int>(sr.opt<std::int64_t>("protocol_version", "an integer").value_or(cfg.protocol_version));
+    if (cfg.protocol_version != 18 && cfg.protocol_version != 19)
+      fail(sr.pos(*t->get("protocol_version")), "protocol_version must be 18 or 19");
+    sr.finish();
+  }
+  if (const toml::table* t = r.table("plugins")) {
+    TableReader pr(*t, file, "[plugins]");
+    if (const toml::array* a = pr.array("paths")) {
+      for (const auto& el : *a) {
+        auto s = el.value_exact<std::string>();
+        if (!s) fail(pos_of(el, file), "[plugins] paths must hold strings");
+        const fs::path p(*s);
+        cfg.plugin_paths.push_back(p.is_absolute() ? p : (base / p).lexically_normal());
+      }
+    }
+    cfg.unload_plugins = pr.opt<bool>("unload", "true or false").value_or(false);
+    pr.finish();
+  }
+  if (const toml::table* t = r.table("log")) {
+    TableReader lr(*t, file, "[log]");
+    if (auto d = lr.opt<std::string>("dir", "a string")) {
+      const fs::path p(*d);
+      cfg.log_dir = p.is_absolute() ? p : (base / p).lexically_normal();
+    }
+    cfg.log_level = lr.opt<std::string>("level", "a string").value_or(cfg.log_level);
+    static constexpr std::string_view kLevels[] = {"error", "warn", "info", "debug"};
+    if (std::find(std::begin(kLevels), std::end(kLevels), cfg.log_level) == std::end(kLevels))
+      fail(lr.pos(*t->get("level")), "log level must be error, warn, info or debug");
+    lr.finish();
+  }
+  WorldDefaults worlds;
+  if (const toml::table* t = r.table("worlds")) {
+    TableReader wr(*t, file, "[worlds]");
+    for (Slot s : {Slot::Move, Slot::Kick, Slot::View}) {
+      if (auto w = wr.opt<std::string>(slot_name(s), "\"noisy\" or \"fullstate\"")) {
+        const toml::node& n = *t->get(slot_name(s));
+        const auto ws = parse_world(*w);
+        if (!ws) fail(wr.pos(n), "[worlds] " + std::string(slot_name(s)) + " must be \"noisy\" or \"fullstate\", got \"" + *w + "\"");
+        worlds.world[static_cast<std::size_t>(s)] = *ws;
+        worlds.pos[static_cast<std::size_t>(s)] = wr.pos(n);
+      }
+    }
+    wr.finish();
+  }
+  const toml::table* roles = r.table("roles");
+  if (!roles) fail(SourcePos{file, 1, 1}, "missing [roles] table");
+  for (const auto& [k, n] : *roles) {
+    const std::string name(k.str());
+    if (auto rel = n.value_exact<std::string>()) {
+      const fs::path rp = fs::path(*rel).is_absolute() ? fs::path(*rel) : (base / *rel).lexically_normal();
+      const toml::table rt = parse_file(rp, pos_of(n, file));
+      cfg.roles.emplace(name, read_role(rt, rp.string(), name, worlds));
+    } else if (const auto* t = n.as_table()) {
+      cfg.roles.emplace(name, read_role(*t, file, name, worlds));
+    } else {
+      fail(pos_of(n, file), "role '" + name + "' must be a role file name or a table");
+    }
+  }
+  r.node("roles");
+
+  const toml::table* players = r.table("players");
+  if (!players) fail(SourcePos{file, 1, 1}, "missing [players] table (unum = \"role\" for 1..11)");
+  std::string role_names;
+  for (const auto& [name, role] : cfg.roles) role_names += (role_names.empty() ? "" : ", ") + name;
+  for (const auto& [k, n] : *players) {
+    PlayerConfig p;
+    p.pos = pos_of(n, file);
+    const std::string key(k.str());
+    try {
+      std::size_t used = 0;
+      p.unum = std::stoi(key, &used);
+      if (used != key.size()) p.unum = 0;
+    } catch (const std::exception&) {
+      p.unum = 0;
+    }
+    if (p.unum < 1 || p.unum > 11) fail(p.pos, "[players] keys are shirt numbers 1..11, got '" + key + "'");
+    auto role = n.value_exact<std::string>();
+    if (!role) fail(p.pos, "player " + key + " must name a role (a string)");
+    p.role = *role;
+    if (!cfg.roles.count(p.role)) fail(p.pos, "player " + key + " has role '" + p.role + "', which is not in [roles] (known: " + role_names + ")");
+    cfg.players.push_back(std::move(p));
+  }
+  std::sort(cfg.players.begin(), cfg.players.end(), [](const auto& a, const auto& b) { return a.unum < b.unum; });
+  if (cfg.players.size() != 11) fail(pos_of(*players, file), "[players] must list all 11 players, found " + std::to_string(cfg.players.size()));
+  int goalies = 0;
+  for (const auto& p : cfg.players) goalies += cfg.roles.at(p.role).goalie ? 1 : 0;
+  if (goalies != 1) fail(pos_of(*players, file), "exactly one player must have a goalie role (goalie = true), found " + std::to_string(goalies));
+  r.finish();
+  return cfg;
+}
+
+}  // namespace fullback::host
