@@ -63,16 +63,18 @@ TEST(WorldReplay, AccuracyAgainstFullstateInPlayOn) {
   const Collected c = run(*t, true);
   const wm_accuracy::AccuracySummary s = wm_accuracy::summarize(c.rows);
   ASSERT_GT(s.cycles, 200u);
-  // Bounds sit a little above the measured values (see the report), well below the librcsc
-  // anchors (self 0.044 / 0.110 m, body 0.65 deg, ball 0.26 m at 0-10 m, players 0.19 m).
-  EXPECT_LT(s.self_pos.mean, 0.1);
-  EXPECT_LT(s.self_pos.p95, 0.2);
-  EXPECT_LT(s.self_body.mean, 1.0);
-  EXPECT_LT(s.self_vel.mean, 0.01);
-  EXPECT_LT(s.ball_pos[0].mean, 0.5);
-  EXPECT_LT(s.ball_pos_seen[1].mean, 1.0);
-  EXPECT_LT(s.player_pos_seen[0].mean, 0.5);
-  EXPECT_LT(s.player_pos_seen[1].mean, 1.0);
+  // Measured on this data (play_on, 304 cycles): self 0.024 / p95 0.052 m, body 0.22 deg,
+  // ball 0.09 m at 0-10 m, ball seen at 10-20 m 0.34 m, players seen 0.16 m (0-10) and
+  // 0.33 m (10-20). The bounds leave ~25% headroom and sit below the librcsc anchors
+  // (self 0.044 / 0.110 m, body 0.65 deg, ball 0.26 / 0.48 m, players 0.19 / 0.42 m).
+  EXPECT_LT(s.self_pos.mean, 0.032);
+  EXPECT_LT(s.self_pos.p95, 0.070);
+  EXPECT_LT(s.self_body.mean, 0.30);
+  EXPECT_LT(s.self_vel.mean, 0.005);
+  EXPECT_LT(s.ball_pos[0].mean, 0.12);
+  EXPECT_LT(s.ball_pos_seen[1].mean, 0.43);
+  EXPECT_LT(s.player_pos_seen[0].mean, 0.19);
+  EXPECT_LT(s.player_pos_seen[1].mean, 0.40);
   EXPECT_GT(s.player_coverage[1], 0.95);
 }
 

@@ -66,7 +66,8 @@ TEST_F(WorldModelTest, DeadReckonsADash) {
 TEST_F(WorldModelTest, DeadReckonsATurnAndTheNeck) {
   TruePose p{{0.0, 0.0}, 0.0, 0.0};
   start(Side::Left, p);
-  protocol::SenseBodyMessage sb = test::make_sense_body(2, p);
+  const TruePose turned{{0.0, 0.0}, 60.0, 30.0};  // what the server reports after the step
+  protocol::SenseBodyMessage sb = test::make_sense_body(2, turned);
   sb.turn_count = 1;
   sb.turn_neck_count = 1;
   sb.neck = 29;  // (turn_neck 30) is reported truncated

@@ -44,13 +44,15 @@ void ObjectFilter::reset(Vec2 pos, double pos_var, Vec2 vel, double vel_var) {
   initialized_ = true;
 }
 
-void ObjectFilter::predict(double decay, double rand, double accel_sigma) {
+void ObjectFilter::predict(double decay, double rand, double accel_sigma, double persistence) {
   if (!initialized_) return;
+  // Pre-decay velocity of this step: v * g; after the step: v * g * decay.
+  const double g = (1.0 - persistence) + persistence / std::max(decay, 1e-3);
   Eigen::Matrix4d f = Eigen::Matrix4d::Identity();
-  f(0, 2) = 1.0;
-  f(1, 3) = 1.0;
-  f(2, 2) = decay;
-  f(3, 3) = decay;
+  f(0, 2) = g;
+  f(1, 3) = g;
+  f(2, 2) = g * decay;
+  f(3, 3) = g * decay;
   // Noise enters the velocity before the move: p += n, v += decay * n.
   const double speed = std::hypot(x_(2), x_(3)) / std::max(decay, 1e-3);
   const double rr = rand * speed;

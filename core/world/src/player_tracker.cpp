@@ -24,7 +24,10 @@ void PlayerTracker::clear() { tracks_ = {}; }
 void PlayerTracker::age(const PlayerMotion& m) {
   for (TrackedPlayer& t : tracks_) {
     if (!t.active) continue;
-    t.filter.predict(m.decay, m.rand, m.accel_sigma);
+    // Keep a running player running only while its velocity is fresh; long-unseen players
+    // are assumed to slow down rather than run in a straight line forever.
+    const double k = t.vel_count <= m.persist_cycles ? m.persistence : 0.0;
+    t.filter.predict(m.decay, m.rand, m.accel_sigma, k);
     t.filter.clamp_speed(m.max_speed);
     auto inc = [](int& c) { if (c < kNeverSeen) ++c; };
     inc(t.pos_count);

@@ -103,7 +103,6 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   const ServerParams& sp = params_->server;
   const PlayerType& type = params_->type(state_.self.type_id);
   const bool first = !have_sense_body_;
-  const bool stepped = first || sb.time != last_sb_time_ || true;  // every sense_body follows one step
   state_.stoppage_steps = (!first && sb.time == last_sb_time_) ? state_.stoppage_steps + 1 : 0;
   state_.time = sb.time;
   state_.heard_count = 0;
@@ -120,7 +119,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   counts_[4] = sb.move_count;
   counts_[5] = sb.tackle_count;
 
-  if (stepped) {
+  {  // every sense_body follows exactly one server step
     // Turn: the speed that divides the moment is last cycle's post-step speed.
     if (turned) {
       if (const Turn* t = std::get_if<Turn>(&last_sent.body)) {
@@ -141,6 +140,16 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
     neck_ = (neck_pred >= lo - 0.01 && neck_pred <= hi + 0.01) ? neck_pred : untruncate(n);
     if (sb.time == 0 && first) body_ = sign_ < 0 ? 180.0 : 0.0;  // every player faces global 0 at connection
     if (first) { have_face_ = true; face_var_ = 400.0; }
+    // In before_kick_off the server zeroes every velocity, and the direction of a zero
+    // velocity is reported as trunc(norm(0 - face)): a face measurement without a see.
+    if (state_.play_mode == PlayMode::BeforeKickOff && sb.speed == 0.0) {
+      const double meas_face = normalize_deg(-untruncate(sb.speed_dir));
+      const double meas_var = sb.speed_dir == 0.0 ? 0.34 : 0.09;
+      const double w = face_var_ / (face_var_ + meas_var);
+      const double face_now = normalize_deg(body_ + neck_);
+      body_ = normalize_deg(face_now + w * normalize_deg(meas_face - face_now) - neck_);
+      face_var_ = face_var_ * meas_var / (face_var_ + meas_var);
+    }
     const double face = body_ + neck_;
 
     // Velocity from sense_body (speed and truncated direction relative to the head).
@@ -162,6 +171,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
       pos_var_ += sq * sq + sd * sd + 1e-5;
       if (sb.collision_player || sb.collision_post || sb.collision_ball) pos_var_ += 0.05;
     }
+    apply_kick_off_placement();
     if (pos_count_ < kNeverSeen) ++pos_count_;
     if (body_count_ < kNeverSeen) ++body_count_;
   }
@@ -192,6 +202,29 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   have_sense_body_ = true;
   last_sb_time_ = sb.time;
   export_state();
+}
+
+// The referee's placement of players standing in the wrong half (physics.md §12.1, §12.2),
+// applied by the server at every step of before_kick_off and kick_off modes.
+void WorldModel::apply_kick_off_placement() {
+  const ServerParams& sp = params_->server;
+  if (!have_pos_ || !sp.forbid_kick_off_offside) return;
+  const PlayMode m = state_.play_mode;
+  const PlayerType& type = params_->type(state_.self.type_id);
+  if (m == PlayMode::BeforeKickOff) {
+    if (pos_.x > 0) {  // moved to a random point of our half: only the half is known
+      pos_ = {-26.25, 0.0};
+      pos_var_ = 300.0;
+    }
+    return;
+  }
+  if (m != PlayMode::KickOff_l && m != PlayMode::KickOff_r) return;
+  if (pos_.x > 0) pos_.x = -type.player_size;
+  if (play_mode_side(m) != state_.self.side) {
+    const double r = 9.15 + type.player_size;
+    const double d = pos_.length();
+    if (d < r && d > 1e-6) pos_ = pos_ * (r / d);
+  }
 }
 
 void WorldModel::update_see(const protocol::SeeMessage& see) {
@@ -293,7 +326,7 @@ void WorldModel::update_hear(const protocol::HearMessage& hear) {
   apply_hear(state_, cards_, hear, state_.self.side == Side::Neutral ? Side::Left : state_.self.side);
   if (state_.play_mode != before) {
     const PlayMode m = state_.play_mode;
-    if (m == PlayMode::KickOff_l || m == PlayMode::KickOff_r) {
+    if (m == PlayMode::KickOff_l || m == PlayMode::KickOff_r || m == PlayMode::BeforeKickOff) {
       ball_.reset({0, 0}, 1e-4, {}, 1e-6);  // the referee puts the ball on the centre spot
       ball_pos_count_ = std::min(ball_pos_count_, 1);
     } else if (is_set_play_with_ball_at_rest(m) && ball_.initialized()) {

@@ -32,7 +32,10 @@ class ObjectFilter {
 
   /// One server step without observation. `accel_sigma` models unknown accelerations
   /// (kicks, dashes) per axis; `rand` is the movement noise rate (ball_rand / player_rand).
-  void predict(double decay, double rand, double accel_sigma);
+  /// `persistence` in [0, 1] is the expected share of the speed lost to the decay that is
+  /// regained by acceleration: 0 for a free ball, near 1 for a player who keeps dashing
+  /// (a running player moves v / decay per step, not v).
+  void predict(double decay, double rand, double accel_sigma, double persistence = 0.0);
 
   /// Measurement update; returns false when the sighting was so far from the prediction that
   /// the filter was re-initialised from it (a kick, a teleport or a wrong match).

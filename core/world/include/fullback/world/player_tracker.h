@@ -49,6 +49,8 @@ struct PlayerMotion {
   double rand = 0.1;
   double accel_sigma = 0.25;  ///< unknown dashes, per axis, m/cycle
   double max_speed = 0.5;     ///< after decay (reported velocity), m/cycle
+  double persistence = 1.0;   ///< players keep dashing (see ObjectFilter::predict)...
+  int persist_cycles = 2;     ///< ... for this many cycles after a velocity sighting
 };
 
 class PlayerTracker {

@@ -39,6 +39,7 @@ class WorldModel {
  private:
   void predict_ball(const protocol::SenseBodyMessage& sb, bool kicked, const CommandSet& last_sent);
   void export_state();
+  void apply_kick_off_placement();
   PlayerMotion player_motion() const;
   double self_decay() const;
 
