@@ -45,7 +45,7 @@ TEST(Accuracy, ComparesSelfBallAndPlayers) {
   world::AccuracyRecorder rec(csv);
   rec.record(wm, truth, true);
   EXPECT_NE(csv.str().find("time,kind,id,seen"), std::string::npos);
-  EXPECT_NE(csv.str().find(",player,r4,1,15,"), std::string::npos);
+  EXPECT_NE(csv.str().find(",player,r4,1,0,15,"), std::string::npos);
 }
 
 TEST(Accuracy, SummaryStatisticsAndBands) {

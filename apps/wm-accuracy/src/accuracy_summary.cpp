@@ -38,7 +38,7 @@ AccuracySummary summarize(const std::vector<world::AccuracyRow>& rows) {
   using K = world::AccuracyRow::Kind;
   std::vector<double> self_pos, self_pos_seen, self_body, self_vel;
   std::vector<double> ball_pos[kBandCount], ball_seen[kBandCount], ball_vel[kBandCount];
-  std::vector<double> pl_seen[kBandCount], pl_known[kBandCount];
+  std::vector<double> pl_seen[kBandCount], pl_seen_id[kBandCount], pl_known[kBandCount];
   std::size_t pl_total[kBandCount] = {};
   AccuracySummary s;
   for (const auto& r : rows) {
@@ -62,6 +62,7 @@ AccuracySummary summarize(const std::vector<world::AccuracyRow>& rows) {
         if (r.pos_err < 0) break;
         pl_known[b].push_back(r.pos_err);
         if (r.pos_count == 0) pl_seen[b].push_back(r.pos_err);
+        if (r.pos_count == 0 && r.identified) pl_seen_id[b].push_back(r.pos_err);
         break;
     }
   }
@@ -74,6 +75,7 @@ AccuracySummary summarize(const std::vector<world::AccuracyRow>& rows) {
     s.ball_pos_seen[b] = error_stats(ball_seen[b]);
     s.ball_vel[b] = error_stats(ball_vel[b]);
     s.player_pos_seen[b] = error_stats(pl_seen[b]);
+    s.player_pos_seen_identified[b] = error_stats(pl_seen_id[b]);
     s.player_pos_known[b] = error_stats(pl_known[b]);
     s.player_coverage[b] = pl_total[b] ? static_cast<double>(pl_known[b].size()) / static_cast<double>(pl_total[b]) : 0.0;
   }
@@ -97,6 +99,7 @@ void print_summary(std::ostream& os, const AccuracySummary& s) {
   for (int b = 0; b < kBandCount; ++b) line("ball position, seen now (m)", band_name(b), s.ball_pos_seen[b]);
   for (int b = 0; b < kBandCount; ++b) line("ball velocity (m/cycle)", band_name(b), s.ball_vel[b]);
   for (int b = 0; b < kBandCount; ++b) line("players seen now (m)", band_name(b), s.player_pos_seen[b]);
+  for (int b = 0; b < kBandCount; ++b) line("players seen now, by number (m)", band_name(b), s.player_pos_seen_identified[b]);
   for (int b = 0; b < kBandCount; ++b) line("players with any estimate (m)", band_name(b), s.player_pos_known[b]);
   for (int b = 0; b < kBandCount; ++b) {
     std::snprintf(buf, sizeof buf, "%-34s %-6s %7.1f%%\n", "players with an estimate (share)", band_name(b), 100.0 * s.player_coverage[b]);
@@ -117,11 +120,11 @@ bool read_accuracy_csv(const std::string& path, std::vector<world::AccuracyRow>&
     if (no == 1 && line.rfind("time,", 0) == 0) continue;
     if (line.empty()) continue;
     std::istringstream ls(line);
-    std::string f[10];
+    std::string f[11];
     int k = 0;
-    while (k < 10 && std::getline(ls, f[k], ',')) ++k;
-    if (k != 10) {
-      error = path + ":" + std::to_string(no) + ": expected 10 fields, got " + std::to_string(k);
+    while (k < 11 && std::getline(ls, f[k], ',')) ++k;
+    if (k != 11) {
+      error = path + ":" + std::to_string(no) + ": expected 11 fields, got " + std::to_string(k);
       return false;
     }
     world::AccuracyRow r;
@@ -139,12 +142,13 @@ bool read_accuracy_csv(const std::string& path, std::vector<world::AccuracyRow>&
         r.unum = std::stoi(f[2].substr(1));
       }
       r.seen = f[3] == "1";
-      r.true_dist = std::stod(f[4]);
-      r.pos_count = std::stoi(f[5]);
-      r.vel_count = std::stoi(f[6]);
-      r.pos_err = std::stod(f[7]);
-      r.vel_err = std::stod(f[8]);
-      r.body_err = std::stod(f[9]);
+      r.identified = f[4] == "1";
+      r.true_dist = std::stod(f[5]);
+      r.pos_count = std::stoi(f[6]);
+      r.vel_count = std::stoi(f[7]);
+      r.pos_err = std::stod(f[8]);
+      r.vel_err = std::stod(f[9]);
+      r.body_err = std::stod(f[10]);
     } catch (const std::exception&) {
       error = path + ":" + std::to_string(no) + ": bad number";
       return false;

@@ -83,6 +83,7 @@ int compare_world_states(const WorldState& wm, const WorldState& truth, bool see
     const int j = match[static_cast<std::size_t>(i)];
     if (j >= 0) {
       const PlayerInfo& wp = wm.players[static_cast<std::size_t>(j)];
+      r.identified = wp.unum == tp.unum && wp.side == tp.side;
       r.pos_count = wp.pos_count;
       r.vel_count = wp.vel_count;
       r.pos_err = wp.pos.dist(tp.pos);
@@ -97,7 +98,7 @@ int compare_world_states(const WorldState& wm, const WorldState& truth, bool see
 }
 
 AccuracyRecorder::AccuracyRecorder(std::ostream& csv) : os_(&csv) {
-  *os_ << "time,kind,id,seen,true_dist,pos_count,vel_count,pos_err,vel_err,body_err\n";
+  *os_ << "time,kind,id,seen,ident,true_dist,pos_count,vel_count,pos_err,vel_err,body_err\n";
 }
 
 void AccuracyRecorder::write_row(std::ostream& os, const AccuracyRow& r) {
@@ -105,7 +106,7 @@ void AccuracyRecorder::write_row(std::ostream& os, const AccuracyRow& r) {
   os << r.time << ',' << kind << ',';
   if (r.kind == AccuracyRow::Kind::Ball) os << "b";
   else os << side_char(r.side) << r.unum;
-  os << ',' << (r.seen ? 1 : 0) << ',' << r.true_dist << ',' << r.pos_count << ',' << r.vel_count << ',' << r.pos_err
+  os << ',' << (r.seen ? 1 : 0) << ',' << (r.identified ? 1 : 0) << ',' << r.true_dist << ',' << r.pos_count << ',' << r.vel_count << ',' << r.pos_err
      << ',' << r.vel_err << ',' << r.body_err << '\n';
 }
 

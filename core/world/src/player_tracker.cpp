@@ -35,6 +35,11 @@ void PlayerTracker::age(const PlayerMotion& m) {
     inc(t.body_count);
     inc(t.face_count);
     inc(t.point_count);
+    inc(t.unum_count);
+    if (t.unum > 0 && t.unum_count > identity_memory_) {
+      t.unum = 0;
+      t.goalie = false;
+    }
     t.kicking = false;
     if (t.pos_count > 2) t.tackling = false;
     const int limit = (t.unum > 0 && t.team != TeamTag::Unknown) ? kForgetIdentified : kForgetUnidentified;
@@ -42,37 +47,22 @@ void PlayerTracker::age(const PlayerMotion& m) {
   }
 }
 
-int PlayerTracker::find_match(const PlayerSighting& s) const {
-  const Vec2 z = sighting_position(s.polar);
-  // Exact identity first.
-  if (s.team != TeamTag::Unknown && s.unum > 0) {
-    for (int i = 0; i < kCapacity; ++i) {
-      const TrackedPlayer& t = tracks_[static_cast<std::size_t>(i)];
-      if (t.active && !t.matched && t.team == s.team && t.unum == s.unum) return i;
-    }
-  }
-  int best = -1;
-  double best_d = 1e18;
-  for (int i = 0; i < kCapacity; ++i) {
-    const TrackedPlayer& t = tracks_[static_cast<std::size_t>(i)];
-    if (!t.active || t.matched) continue;
-    if (s.team != TeamTag::Unknown && t.team != TeamTag::Unknown && t.team != s.team) continue;
-    if (s.unum > 0 && t.unum > 0 && t.unum != s.unum) continue;
-    // A fully identified memory only takes a sighting with the same id or an anonymous one.
-    if (s.team != TeamTag::Unknown && s.unum > 0 && t.unum > 0) continue;
-    const double d = t.filter.pos().dist(z);
-    const double radius = 1.5 + 2.0 * s.dist_halfwidth + 1.0 * std::min(t.pos_count, 25);
-    if (d < radius && d < best_d) {
-      best_d = d;
-      best = i;
-    }
-  }
-  return best;
+bool PlayerTracker::compatible(const TrackedPlayer& t, const PlayerSighting& s) {
+  if (s.team != TeamTag::Unknown && t.team != TeamTag::Unknown && t.team != s.team) return false;
+  if (s.unum > 0 && t.unum > 0 && t.unum != s.unum) return false;
+  // A fully identified memory only takes a sighting with the same id or an anonymous one.
+  if (s.team != TeamTag::Unknown && s.unum > 0 && t.unum > 0) return false;
+  return true;
+}
+
+double PlayerTracker::match_radius(const TrackedPlayer& t, const PlayerSighting& s) const {
+  return radius_base_ + 2.0 * s.dist_halfwidth + radius_per_cycle_ * std::min(t.pos_count, radius_cycles_cap_);
 }
 
 void PlayerTracker::apply(TrackedPlayer& t, const PlayerSighting& s, const PlayerMotion& m) {
   if (t.team == TeamTag::Unknown) t.team = s.team;
   if (t.unum == 0) t.unum = s.unum;
+  if (s.unum > 0) t.unum_count = 0;
   if (s.goalie) t.goalie = true;
   const bool fresh = !t.filter.initialized() || t.pos_count >= kNeverSeen;
   if (fresh) {
@@ -102,29 +92,64 @@ void PlayerTracker::apply(TrackedPlayer& t, const PlayerSighting& s, const Playe
 
 void PlayerTracker::observe(const PlayerSighting* sightings, int count, const PlayerMotion& m) {
   for (TrackedPlayer& t : tracks_) t.matched = false;
+  count = std::min(count, kMaxSightings);
+  std::array<bool, kMaxSightings> done{};
   for (int level = 0; level < 3; ++level) {
+    // Exact identities first: they need no distance test.
+    if (level == 0) {
+      for (int k = 0; k < count; ++k) {
+        const PlayerSighting& s = sightings[k];
+        if (info_level(s) != 0) continue;
+        for (TrackedPlayer& t : tracks_) {
+          if (t.active && !t.matched && t.team == s.team && t.unum == s.unum) {
+            apply(t, s, m);
+            done[static_cast<std::size_t>(k)] = true;
+            break;
+          }
+        }
+      }
+    }
+    // Then every compatible (sighting, memory) pair within its radius, nearest (relative to
+    // the radius) first, so one far-off sighting cannot take a memory another one fits better.
+    int n = 0;
     for (int k = 0; k < count; ++k) {
       const PlayerSighting& s = sightings[k];
-      if (info_level(s) != level) continue;
-      int idx = find_match(s);
-      if (idx < 0) {
-        // New memory: a free slot, else the stalest unmatched one.
-        int worst = -1, worst_count = -1;
-        for (int i = 0; i < kCapacity; ++i) {
-          const TrackedPlayer& t = tracks_[static_cast<std::size_t>(i)];
-          if (!t.active) { worst = i; break; }
-          if (!t.matched && t.pos_count > worst_count) { worst_count = t.pos_count; worst = i; }
-        }
-        if (worst < 0) continue;
-        tracks_[static_cast<std::size_t>(worst)] = TrackedPlayer{};
-        tracks_[static_cast<std::size_t>(worst)].active = true;
-        idx = worst;
+      if (done[static_cast<std::size_t>(k)] || info_level(s) != level) continue;
+      const Vec2 z = sighting_position(s.polar);
+      for (int i = 0; i < kCapacity; ++i) {
+        const TrackedPlayer& t = tracks_[static_cast<std::size_t>(i)];
+        if (!t.active || t.matched || !compatible(t, s)) continue;
+        const double r = match_radius(t, s);
+        const double d = t.filter.pos().dist(z);
+        if (d < r && n < static_cast<int>(pairs_.size())) pairs_[static_cast<std::size_t>(n++)] = {d / r, k, i};
       }
-      apply(tracks_[static_cast<std::size_t>(idx)], s, m);
+    }
+    std::sort(pairs_.begin(), pairs_.begin() + n, [](const Pair& a, const Pair& b) { return a.cost < b.cost; });
+    for (int p = 0; p < n; ++p) {
+      const Pair& pr = pairs_[static_cast<std::size_t>(p)];
+      TrackedPlayer& t = tracks_[static_cast<std::size_t>(pr.track)];
+      if (done[static_cast<std::size_t>(pr.sighting)] || t.matched) continue;
+      apply(t, sightings[pr.sighting], m);
+      done[static_cast<std::size_t>(pr.sighting)] = true;
+    }
+    // Unmatched sightings of this level become new memories: a free slot, else the stalest.
+    for (int k = 0; k < count; ++k) {
+      const PlayerSighting& s = sightings[k];
+      if (done[static_cast<std::size_t>(k)] || info_level(s) != level) continue;
+      int worst = -1, worst_count = -1;
+      for (int i = 0; i < kCapacity; ++i) {
+        const TrackedPlayer& t = tracks_[static_cast<std::size_t>(i)];
+        if (!t.active) { worst = i; break; }
+        if (!t.matched && t.pos_count > worst_count) { worst_count = t.pos_count; worst = i; }
+      }
+      if (worst < 0) continue;
+      TrackedPlayer& t = tracks_[static_cast<std::size_t>(worst)];
+      t = TrackedPlayer{};
+      t.active = true;
+      apply(t, s, m);
+      done[static_cast<std::size_t>(k)] = true;
     }
   }
-  // A fully identified sighting may have made an older anonymous duplicate of it redundant;
-  // such duplicates are removed by the ghost check when they should be visible.
 }
 
 void PlayerTracker::remove_ghosts(Vec2 self_pos, double face, double view_angle, double visible_distance) {

@@ -26,6 +26,7 @@ struct AccuracySummary {
   ErrorStats self_pos, self_pos_seen, self_body, self_vel;
   ErrorStats ball_pos[kBandCount], ball_pos_seen[kBandCount], ball_vel[kBandCount];
   ErrorStats player_pos_seen[kBandCount];    ///< pos_count == 0
+  ErrorStats player_pos_seen_identified[kBandCount];  ///< ... and matched by number
   ErrorStats player_pos_known[kBandCount];   ///< any estimate
   double player_coverage[kBandCount] = {};   ///< share of true players with an estimate
   std::size_t cycles = 0;

@@ -1,8 +1,9 @@
 #pragma once
 // Compares a noisy WorldState with the fullstate truth of the same cycle and writes one CSV
 // row per compared object (issue #2 part 5). Columns:
-//   time,kind,id,seen,true_dist,pos_count,vel_count,pos_err,vel_err,body_err
+//   time,kind,id,seen,ident,true_dist,pos_count,vel_count,pos_err,vel_err,body_err
 // kind: self | ball | player. id: l7 / r3 for players. seen: 1 when a see arrived this cycle.
+// ident: 1 when the WM player was matched by side and number, 0 when matched by distance.
 // true_dist: true distance from self. Errors are metres, metres/cycle and degrees; -1 when
 // the world model has no estimate (players it never identified or matched).
 // Players the WM knows only without a number are matched to the nearest unclaimed true player
@@ -20,6 +21,7 @@ struct AccuracyRow {
   Side side = Side::Neutral;
   int unum = 0;
   bool seen = false;
+  bool identified = false;
   double true_dist = 0;
   int pos_count = 0, vel_count = 0;
   double pos_err = -1, vel_err = -1, body_err = -1;

@@ -38,6 +38,7 @@ struct TrackedPlayer {
   double body = 0, face = 0, point_dir = 0;
   int pos_count = kNeverSeen, vel_count = kNeverSeen, body_count = kNeverSeen, face_count = kNeverSeen;
   int point_count = kNeverSeen;
+  int unum_count = kNeverSeen;  ///< cycles since a sighting with this number confirmed it
   int unseen_in_view = 0;     ///< consecutive sees in which it should have been seen
   bool tackling = false, kicking = false, pointing = false;
   bool matched = false;       ///< matched in the current see
@@ -56,6 +57,17 @@ struct PlayerMotion {
 class PlayerTracker {
  public:
   static constexpr int kCapacity = 32;
+  static constexpr int kMaxSightings = 32;
+
+  /// Match radius: base + 2 * distance half-width + per_cycle * min(pos_count, cap).
+  void set_match_radius(double base, double per_cycle, int cycles_cap) {
+    radius_base_ = base;
+    radius_per_cycle_ = per_cycle;
+    radius_cycles_cap_ = cycles_cap;
+  }
+  /// A number not confirmed by a numbered sighting for this many cycles is dropped: far
+  /// players are seen without numbers, and proximity matching may have swapped them.
+  void set_identity_memory(int cycles) { identity_memory_ = cycles; }
 
   void clear();
   /// One server step: predict every remembered player and age its counts; forget old ones.
@@ -72,9 +84,16 @@ class PlayerTracker {
   const std::array<TrackedPlayer, kCapacity>& tracks() const { return tracks_; }
 
  private:
-  int find_match(const PlayerSighting& s) const;
+  struct Pair { double cost; int sighting; int track; };
+  static bool compatible(const TrackedPlayer& t, const PlayerSighting& s);
+  double match_radius(const TrackedPlayer& t, const PlayerSighting& s) const;
   void apply(TrackedPlayer& t, const PlayerSighting& s, const PlayerMotion& motion);
   std::array<TrackedPlayer, kCapacity> tracks_{};
+  std::array<Pair, kCapacity * kMaxSightings> pairs_{};  // scratch for observe()
+  double radius_base_ = 1.5;
+  double radius_per_cycle_ = 0.6;
+  int radius_cycles_cap_ = 15;
+  int identity_memory_ = 40;  // cycles an unconfirmed number is kept
 };
 
 }  // namespace fullback::world
