@@ -204,3 +204,27 @@ TEST(BuiltinBehaviour, InvalidWorldOnlyLooksAround) {
   EXPECT_FALSE(c.has_body());
   EXPECT_TRUE(c.turn_neck);
 }
+
+TEST(BuiltinBehaviour, PassesForwardWhenPressed) {
+  Scene s(7, PlayMode::PlayOn, {-10, 0}, {-9.5, 0});
+  s.add(Side::Right, 5, {-8.0, 1.0});   // pressing
+  s.add(Side::Left, 10, {5, -10});      // free, further forward
+  s.add(Side::Left, 6, {-20, 10});      // behind: not chosen
+  BuiltinBehaviour b;
+  const CommandSet c = s.decide(b);
+  ASSERT_TRUE(std::holds_alternative<Kick>(c.body));
+  const Kick k = std::get<Kick>(c.body);
+  const double to_mate = (Vec2{5, -10} - s.wm.ball.pos).dir_deg();
+  EXPECT_LT(angle_diff_deg(s.wm.self.body + k.dir, to_mate), 20.0);
+}
+
+TEST(BuiltinBehaviour, NoPassThroughAnOpponent) {
+  Scene s(7, PlayMode::PlayOn, {-10, 0}, {-9.5, 0});
+  s.add(Side::Right, 5, {-8.0, 1.0});
+  s.add(Side::Left, 10, {10, 0});
+  s.add(Side::Right, 6, {0, 0});        // on the lane
+  BuiltinBehaviour b;
+  const CommandSet c = s.decide(b);
+  ASSERT_TRUE(std::holds_alternative<Kick>(c.body));
+  EXPECT_LT(std::get<Kick>(c.body).power, 80);  // a dribble instead of the pass
+}

@@ -148,7 +148,51 @@ bool i_am_nearest(const WorldState& wm, Vec2 p, bool field_only) {
   return other == 0 || wm.self.unum < other;  // a tie: the lower number goes
 }
 
-/// Where to send the ball from here: a shot when close, otherwise forward, away from crowds.
+/// Distance from `p` to the segment a-b.
+double segment_dist(Vec2 a, Vec2 b, Vec2 p) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.length2();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return p.dist(a + ab * t);
+}
+
+/// Nearest recently seen opponent distance to `p`.
+double nearest_opponent_dist(const WorldState& wm, Vec2 p) {
+  double best = 1e9;
+  for (int i = 0; i < wm.player_count; ++i) {
+    const PlayerInfo& o = wm.players[i];
+    if (o.side == Side::Neutral || is_teammate(wm, o) || o.pos_count > 5) continue;
+    best = std::min(best, o.pos.dist(p));
+  }
+  return best;
+}
+
+/// A teammate further forward with an open lane, when we are pressed; false when none.
+bool pass_target(const WorldState& wm, Vec2& target, double& speed) {
+  const Vec2 me = wm.self.pos;
+  if (nearest_opponent_dist(wm, me) > 4.0) return false;  // not pressed: keep the ball
+  double best_x = -1e9;
+  for (int i = 0; i < wm.player_count; ++i) {
+    const PlayerInfo& t = wm.players[i];
+    if (!is_teammate(wm, t) || t.goalie || t.pos_count > 3) continue;
+    const double d = me.dist(t.pos);
+    if (d < 5.0 || d > 30.0 || t.pos.x < me.x - 5.0 || t.pos.x <= best_x) continue;
+    bool open = nearest_opponent_dist(wm, t.pos) > 3.0;
+    for (int j = 0; open && j < wm.player_count; ++j) {
+      const PlayerInfo& o = wm.players[j];
+      if (o.side == Side::Neutral || is_teammate(wm, o) || o.pos_count > 5) continue;
+      if (segment_dist(me, t.pos, o.pos) < 2.0 + 0.1 * me.dist(o.pos)) open = false;
+    }
+    if (!open) continue;
+    best_x = t.pos.x;
+    target = t.pos;
+    speed = std::min(3.0, 0.9 + 0.06 * d);  // about 1 m/cycle left when it arrives
+  }
+  return best_x > -1e9;
+}
+
+/// Where to send the ball from here: a shot when close, a pass when pressed, otherwise a
+/// dribble forward, away from crowds.
 Vec2 attack_target(const WorldState& wm, double& speed) {
   const Vec2 me = wm.self.pos;
   if (me.dist(kTheirGoal) < 26.0) {
@@ -161,6 +205,7 @@ Vec2 attack_target(const WorldState& wm, double& speed) {
     speed = 3.0;
     return {52.5, y};
   }
+  if (Vec2 mate; pass_target(wm, mate, speed)) return mate;
   // Dribble: a short kick towards the goal, turned aside when an opponent blocks the way.
   Vec2 dir = (kTheirGoal - me).normalized();
   for (int i = 0; i < wm.player_count; ++i) {
