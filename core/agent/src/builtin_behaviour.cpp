@@ -167,14 +167,15 @@ double nearest_opponent_dist(const WorldState& wm, Vec2 p) {
   return best;
 }
 
-/// A teammate further forward with an open lane, when we are pressed; false when none.
-bool pass_target(const WorldState& wm, Vec2& target, double& speed) {
+/// A teammate further forward with an open lane (only when pressed, if `when_pressed`).
+bool pass_target(const WorldState& wm, bool when_pressed, Vec2& target, double& speed) {
   const Vec2 me = wm.self.pos;
-  if (nearest_opponent_dist(wm, me) > 4.0) return false;  // not pressed: keep the ball
+  if (when_pressed && nearest_opponent_dist(wm, me) > 4.0) return false;  // not pressed: keep the ball
   double best_x = -1e9;
   for (int i = 0; i < wm.player_count; ++i) {
     const PlayerInfo& t = wm.players[i];
-    if (!is_teammate(wm, t) || t.goalie || t.pos_count > 3) continue;
+    // At a set play teammates stand still, so an older sighting is good enough.
+    if (!is_teammate(wm, t) || t.goalie || t.pos_count > (when_pressed ? 3 : 20)) continue;
     const double d = me.dist(t.pos);
     if (d < 5.0 || d > 30.0 || t.pos.x < me.x - 5.0 || t.pos.x <= best_x) continue;
     bool open = nearest_opponent_dist(wm, t.pos) > 3.0;
@@ -205,7 +206,7 @@ Vec2 attack_target(const WorldState& wm, double& speed) {
     speed = 3.0;
     return {52.5, y};
   }
-  if (Vec2 mate; pass_target(wm, mate, speed)) return mate;
+  if (Vec2 mate; pass_target(wm, true, mate, speed)) return mate;
   // Dribble: a short kick towards the goal, turned aside when an opponent blocks the way.
   Vec2 dir = (kTheirGoal - me).normalized();
   for (int i = 0; i < wm.player_count; ++i) {
@@ -268,10 +269,15 @@ void BuiltinBehaviour::decide_body(const WorldState& wm, CommandSet& out) {
     case Situation::OurSetPlay: {
       if (i_am_nearest(wm, wm.ball.pos, false)) {
         if (kickable) {
+          // A set play is one kick (no second touch): a pass to a free teammate, else long.
           double speed = 0;
-          Vec2 target = attack_target(wm, speed);
-          if (speed < 2.0) target = wm.self.pos + (kTheirGoal - wm.self.pos).with_length(25.0);
-          out.body = kick_to(wm, target, 2.6);  // a set play is one firm kick: no second touch
+          Vec2 target;
+          if (!pass_target(wm, false, target, speed)) {
+            target = attack_target(wm, speed);
+            if (speed < 2.0) target = wm.self.pos + (kTheirGoal - wm.self.pos).with_length(25.0);
+            speed = 2.6;
+          }
+          out.body = kick_to(wm, target, speed);
           set_play_kick_time_ = wm.time;
         } else {
           go_to(wm, wm.ball.pos, t.kickable_area(server(wm).ball_size) * 0.7, dash_power(wm, true), out);

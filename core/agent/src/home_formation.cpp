@@ -24,7 +24,7 @@ int index_of(int unum) { return std::clamp(unum, 1, 11) - 1; }
 Vec2 kick_off_position(int unum, bool our_kick_off) {
   const int i = index_of(unum);
   if (our_kick_off && i == 9) return {-0.7, 0.0};    // the kicker, the ball within its reach
-  if (our_kick_off && i == 10) return {-6.0, 8.0};   // ready for a square pass
+  if (our_kick_off && i == 10) return {-4.0, 8.0};   // ready for the kick-off pass
   return kKickOff[i];
 }
 
