@@ -2,6 +2,7 @@ add_executable(agent_test
   builtin_behaviour_test.cpp
   command_legalizer_test.cpp
   command_tracker_test.cpp
+  debug_log_test.cpp
   decision_timing_test.cpp
   player_options_test.cpp
   run_summary_test.cpp
