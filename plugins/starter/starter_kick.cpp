@@ -1,0 +1,80 @@
+// starter_kick (kick): shoot when close to goal, pass to a free teammate ahead when pressed,
+// dribble forward otherwise.
+#include <array>
+#include <cmath>
+
+#include <fullback/sdk/plugin.h>
+
+namespace {
+
+using namespace fullback;
+
+class StarterKick final : public KickBehaviour {
+ public:
+  static constexpr std::array kParams{
+      ParamSpec{"shoot_dist", "double", "25", "shoot when the goal is closer than this (m)"},
+      ParamSpec{"shoot_speed", "double", "3.0", "first ball speed of a shot (m/cycle)"},
+      ParamSpec{"pressure_dist", "double", "4", "an opponent this close means pressed (m)"},
+      ParamSpec{"pass_speed", "double", "2.0", "first ball speed of a pass"},
+      ParamSpec{"dribble_speed", "double", "0.7", "first ball speed of a dribble kick"},
+  };
+
+  StarterKick(const PluginContext&, const Params& p)
+      : shoot_dist_(p.get<double>("shoot_dist", {.min = 0, .max = 60, .fallback = 25})),
+        shoot_speed_(p.get<double>("shoot_speed", {.min = 0.1, .max = 3.0, .fallback = 3.0})),
+        pressure_dist_(p.get<double>("pressure_dist", {.min = 0, .max = 20, .fallback = 4})),
+        pass_speed_(p.get<double>("pass_speed", {.min = 0.1, .max = 3.0, .fallback = 2.0})),
+        dribble_speed_(p.get<double>("dribble_speed", {.min = 0.1, .max = 3.0, .fallback = 0.7})) {}
+
+  KickDecision decide(const WorldView& w, Actions&) override {
+    const Vec2 ball = w.ball().pos;
+    KickDecision d;
+    if (ball.dist(w.their_goal()) < shoot_dist_) {
+      // Aim at the post farther from their goalie.
+      const PlayerInfo* keeper = w.their_goalie();
+      const double post_y = (keeper && keeper->pos.y > 0) ? -6.0 : 6.0;
+      return make(KickDecision::Category::Shoot, 0, "shoot", {52.5, post_y}, shoot_speed_, ball);
+    }
+    double opp_dist = 0;
+    const bool pressed = w.nearest_opponent_to(ball, &opp_dist) && opp_dist < pressure_dist_;
+    if (pressed) {
+      if (const PlayerInfo* mate = free_teammate_ahead(w)) {
+        d = make(KickDecision::Category::Pass, mate->unum, "direct pass", mate->pos, pass_speed_, ball);
+        return d;
+      }
+      return make(KickDecision::Category::Clear, 0, "clear", {52.5, ball.y > 0 ? 20.0 : -20.0}, 3.0, ball);
+    }
+    return make(KickDecision::Category::Dribble, 0, "dribble", ball + Vec2{5.0, 0.0}, dribble_speed_, ball);
+  }
+
+ private:
+  static KickDecision make(KickDecision::Category c, int unum, const char* desc, Vec2 target, double speed, Vec2 ball) {
+    KickDecision d;
+    d.category = c;
+    d.target_unum = unum;
+    d.description = desc;
+    d.target = target;
+    d.first_kick_dir = (target - ball).dir_deg();
+    d.first_kick_speed = speed;
+    return d;
+  }
+  // The teammate ahead of the ball (within 30 m) whose nearest opponent is farthest away.
+  const PlayerInfo* free_teammate_ahead(const WorldView& w) const {
+    const Vec2 ball = w.ball().pos;
+    const PlayerInfo* best = nullptr;
+    double best_free = pressure_dist_;
+    for (const PlayerInfo& m : w.teammates()) {
+      if (m.pos.x <= ball.x || m.pos.dist(ball) > 30.0 || m.pos_count > 5) continue;
+      double free = 100.0;
+      if (!w.nearest_opponent_to(m.pos, &free)) free = 100.0;
+      if (free > best_free) { best = &m; best_free = free; }
+    }
+    return best;
+  }
+
+  double shoot_dist_, shoot_speed_, pressure_dist_, pass_speed_, dribble_speed_;
+};
+
+}  // namespace
+
+FULLBACK_PLUGIN(kick, "starter_kick", StarterKick)

@@ -1,0 +1,48 @@
+// The team files shipped in config/ load, and every player's role builds from the real plugins.
+#include <gtest/gtest.h>
+
+#include <fullback/plugin_host/plugin_decision_maker.h>
+#include <fullback/testkit/scenario.h>
+
+namespace {
+
+using namespace fullback;
+using namespace fullback::host;
+
+class ShippedTeam : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShippedTeam, LoadsAndEveryPlayerDecides) {
+  const TeamConfig cfg = load_team_config(std::string(FULLBACK_SOURCE_DIR "/config/teams/") + GetParam() + ".toml");
+  EXPECT_EQ(cfg.start_order().front(), 1) << "goalie first";
+  PluginRegistry reg({.search_dirs = {FULLBACK_PLUGIN_DIR}, .unload = false, .add_default_dirs = false});
+  for (int unum = 1; unum <= 11; ++unum) {
+    PluginDecisionMaker dm(reg, cfg.role_of(unum), unum, nullptr);
+    const auto s = testkit::Scenario{}.self(unum, {-10, 0}).ball({0, 0});
+    const auto fwm = testkit::Scenario{}.self(unum, {-10, 0}).ball({0, 0}).source(WorldSource::Fullstate);
+    CommandSet out;
+    dm.decide({s.state(), &fwm.state(), 1000.0}, out);
+    EXPECT_TRUE(out.has_body()) << "player " << unum;
+    for (Slot slot : {Slot::Move, Slot::Kick, Slot::View}) EXPECT_EQ(dm.stats(slot).exceptions, 0u);
+  }
+}
+
+TEST(ShippedTeam, PaperModesDifferOnlyInWorlds) {
+  const auto dir = std::string(FULLBACK_SOURCE_DIR "/config/teams/");
+  const auto noisy = load_team_config(dir + "paper-noisy.toml");
+  const auto kick = load_team_config(dir + "paper-kick-fullstate.toml");
+  const auto full = load_team_config(dir + "paper-fullstate.toml");
+  for (int unum : {1, 5, 9}) {
+    EXPECT_EQ(noisy.role_of(unum).kick->world, WorldSource::Noisy);
+    EXPECT_EQ(noisy.role_of(unum).move->world, WorldSource::Noisy);
+    EXPECT_EQ(kick.role_of(unum).kick->world, WorldSource::Fullstate);
+    EXPECT_EQ(kick.role_of(unum).move->world, WorldSource::Noisy);
+    EXPECT_EQ(kick.role_of(unum).view->world, WorldSource::Noisy);
+    EXPECT_EQ(full.role_of(unum).move->world, WorldSource::Fullstate);
+    EXPECT_EQ(full.role_of(unum).view->world, WorldSource::Fullstate);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Config, ShippedTeam,
+                         ::testing::Values("starter", "paper-noisy", "paper-kick-fullstate", "paper-fullstate"));
+
+}  // namespace

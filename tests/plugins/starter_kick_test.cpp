@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include <variant>
+
+#include <fullback/testkit/run_decision.h>
+
+FULLBACK_DECLARE_PLUGIN(kick, starter_kick);
+
+namespace {
+
+using namespace fullback;
+using testkit::Scenario;
+using Cat = KickDecision::Category;
+
+const PluginDescriptor& plugin() { return fullback_plugin_descriptor_kick_starter_kick(); }
+
+TEST(StarterKick, ShootsNearGoalAwayFromTheGoalie) {
+  const auto s = Scenario{}.self(9, {40, 0}).ball({40.5, 0}).opponent(1, {51, 2}, true);
+  const auto d = testkit::run_decision(plugin(), {}, s);
+  ASSERT_TRUE(d.kick);
+  EXPECT_EQ(d.kick->category, Cat::Shoot);
+  EXPECT_LT(d.kick->target.y, 0.0) << "goalie is at y > 0: aim at the other post";
+  // No body command from the plugin: the first kick speed becomes the kick.
+  const auto* kick = std::get_if<Kick>(&d.commands.body);
+  ASSERT_NE(kick, nullptr);
+  EXPECT_GT(kick->power, 80.0);
+}
+
+TEST(StarterKick, DribblesForwardInOpenSpace) {
+  const auto s = Scenario{}.self(6, {-10, 0}).ball({-9.5, 0}).opponent(5, {10, 0});
+  const auto d = testkit::run_decision(plugin(), {}, s);
+  ASSERT_TRUE(d.kick);
+  EXPECT_EQ(d.kick->category, Cat::Dribble);
+  EXPECT_GT(d.kick->target.x, -9.5);
+  EXPECT_NEAR(d.kick->first_kick_dir, 0.0, 1e-9);
+}
+
+TEST(StarterKick, PressedPassesToTheFreeTeammateAhead) {
+  const auto s = Scenario{}
+                     .self(6, {-10, 0})
+                     .ball({-9.5, 0})
+                     .opponent(5, {-8, 1})
+                     .teammate(9, {5, 10})
+                     .teammate(10, {5, -10})
+                     .opponent(3, {6, -9});
+  const auto d = testkit::run_decision(plugin(), {}, s);
+  ASSERT_TRUE(d.kick);
+  EXPECT_EQ(d.kick->category, Cat::Pass);
+  EXPECT_EQ(d.kick->target_unum, 9) << d.kick->label();
+  EXPECT_EQ(d.kick->description, "direct pass");
+}
+
+TEST(StarterKick, PressedWithNobodyFreeClears) {
+  const auto s = Scenario{}.self(4, {-30, 5}).ball({-29.5, 5}).opponent(9, {-28, 5});
+  const auto d = testkit::run_decision(plugin(), {}, s);
+  ASSERT_TRUE(d.kick);
+  EXPECT_EQ(d.kick->category, Cat::Clear);
+}
+
+TEST(StarterKick, ShootDistanceComesFromParams) {
+  const auto s = Scenario{}.self(9, {20, 0}).ball({20.5, 0});
+  EXPECT_EQ(testkit::run_decision(plugin(), {}, s).kick->category, Cat::Dribble);
+  const auto far = testkit::params_for(plugin(), "shoot_dist = 40");
+  EXPECT_EQ(testkit::run_decision(plugin(), far, s).kick->category, Cat::Shoot);
+}
+
+TEST(StarterKick, OutOfRangeParamNamesItsPosition) {
+  const auto params = testkit::params_for(plugin(), "shoot_speed = 5.0", "roles/fw.toml");
+  const testkit::TestContext ctx;
+  try {
+    testkit::create_plugin(plugin(), params, ctx);
+    FAIL();
+  } catch (const ParamError& e) {
+    EXPECT_STREQ(e.what(), "roles/fw.toml:1:15: key 'shoot_speed' for kick plugin 'starter_kick' = 5 is out of range [0.1, 3]");
+  }
+}
+
+TEST(StarterKick, SceneFromTomlFile) {
+  const auto s = testkit::Scenario::from_file(FULLBACK_TEST_DATA "/scenarios/shot_on_goal.toml");
+  const auto d = testkit::run_decision(plugin(), {}, s);
+  ASSERT_TRUE(d.kick);
+  EXPECT_EQ(d.kick->category, Cat::Shoot);
+}
+
+}  // namespace
