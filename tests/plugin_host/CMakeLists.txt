@@ -53,3 +53,7 @@ target_compile_definitions(plugin_host_test PRIVATE
 add_dependencies(plugin_host_test ${fixture_targets}
   fullback-move-starter_positioning fullback-kick-starter_kick fullback-view-starter_view fullback-predictor-linear)
 gtest_discover_tests(plugin_host_test)
+
+# The team launcher, with a fake player that records its arguments.
+add_test(NAME fullback_team_launcher
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launcher_test.sh $<TARGET_FILE:fullback-team> ${PROJECT_SOURCE_DIR}/config/teams/starter.toml)

@@ -1,0 +1,165 @@
+// fullback-team: starts a team's players from its team file, goalie first (like helios-base's
+// start.sh). Each player gets: --team-config FILE --unum-role N --host H --port P --team-name T.
+//
+//   fullback-team --team config/teams/starter.toml [--host H] [--port P] [--team-name N] [-n NUM]
+//                 [--player PATH] [--interval-ms MS] [--dry-run] [-- extra player args]
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fullback/plugin_host/team_config.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Options {
+  fs::path team_file;
+  std::string host, team_name, player;
+  int port = 0;
+  int count = 11;
+  int interval_ms = 100;
+  bool dry_run = false;
+  std::vector<std::string> extra;
+};
+
+int usage(std::ostream& os, int code) {
+  os << "usage: fullback-team --team FILE [--host H] [--port P] [--team-name N] [-n NUM]\n"
+        "                     [--player PATH] [--interval-ms MS] [--dry-run] [-- player args...]\n"
+        "  Starts the first NUM players (default 11) of the team file, goalie first. --host, --port\n"
+        "  and --team-name override the team file. --dry-run prints the commands only.\n";
+  return code;
+}
+
+// The player program: --player, $FULLBACK_PLAYER, next to this program (or the build tree's
+// apps/player), else fullback-player on PATH.
+std::string find_player(const Options& o, const char* argv0) {
+  if (!o.player.empty()) return o.player;
+  if (const char* env = std::getenv("FULLBACK_PLAYER"); env && *env) return env;
+  std::error_code ec;
+  fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) self = fs::absolute(argv0);
+  for (const fs::path& c : {self.parent_path() / "fullback-player", self.parent_path() / "../player/fullback-player"})
+    if (fs::exists(c, ec)) return fs::weakly_canonical(c).string();
+  return "fullback-player";
+}
+
+bool parse_int(const std::string& s, int& out) {
+  char* end = nullptr;
+  const long v = std::strtol(s.c_str(), &end, 10);
+  if (s.empty() || *end) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "fullback-team: " << a << " needs a value\n";
+        std::exit(usage(std::cerr, 2));
+      }
+      return argv[++i];
+    };
+    if (a == "--team" || a == "-t") o.team_file = value();
+    else if (a == "--host" || a == "-h") o.host = value();
+    else if (a == "--port" || a == "-p") { if (!parse_int(value(), o.port)) return usage(std::cerr, 2); }
+    else if (a == "--team-name") o.team_name = value();
+    else if (a == "-n" || a == "--number") { if (!parse_int(value(), o.count)) return usage(std::cerr, 2); }
+    else if (a == "--player") o.player = value();
+    else if (a == "--interval-ms") { if (!parse_int(value(), o.interval_ms)) return usage(std::cerr, 2); }
+    else if (a == "--dry-run") o.dry_run = true;
+    else if (a == "--help") return usage(std::cout, 0);
+    else if (a == "--") { o.extra.assign(argv + i + 1, argv + argc); break; }
+    else { std::cerr << "fullback-team: unknown argument '" << a << "'\n"; return usage(std::cerr, 2); }
+  }
+  if (o.team_file.empty()) return usage(std::cerr, 2);
+  if (o.count < 1 || o.count > 11) { std::cerr << "fullback-team: -n must be 1..11\n"; return 2; }
+
+  fullback::host::TeamConfig cfg;
+  try {
+    cfg = fullback::host::load_team_config(o.team_file);
+  } catch (const std::exception& e) {
+    std::cerr << "fullback-team: " << e.what() << "\n";
+    return 1;
+  }
+  const std::string team_file = fs::absolute(o.team_file).lexically_normal().string();
+  const std::string host = o.host.empty() ? cfg.host : o.host;
+  const int port = o.port ? o.port : cfg.port;
+  const std::string team_name = o.team_name.empty() ? cfg.team_name : o.team_name;
+  const std::string player = find_player(o, argv[0]);
+
+  // Block the signals we forward, so they are handled here in order (no handler, no globals).
+  sigset_t sigs;
+  sigemptyset(&sigs);
+  sigaddset(&sigs, SIGINT);
+  sigaddset(&sigs, SIGTERM);
+  sigaddset(&sigs, SIGCHLD);
+  if (!o.dry_run) sigprocmask(SIG_BLOCK, &sigs, nullptr);
+
+  std::vector<pid_t> children;
+  const auto order = cfg.start_order();
+  for (int k = 0; k < o.count; ++k) {
+    const int unum = order[static_cast<std::size_t>(k)];
+    std::vector<std::string> args{player, "--team-config", team_file, "--unum-role", std::to_string(unum),
+                                  "--host", host, "--port", std::to_string(port), "--team-name", team_name};
+    args.insert(args.end(), o.extra.begin(), o.extra.end());
+    if (o.dry_run) {
+      for (std::size_t i = 0; i < args.size(); ++i) std::cout << (i ? " " : "") << args[i];
+      std::cout << "\n";
+      continue;
+    }
+    const pid_t pid = fork();
+    if (pid < 0) { std::perror("fullback-team: fork"); break; }
+    if (pid == 0) {
+      sigprocmask(SIG_UNBLOCK, &sigs, nullptr);
+      std::vector<char*> cargs;
+      for (auto& s : args) cargs.push_back(s.data());
+      cargs.push_back(nullptr);
+      execvp(cargs[0], cargs.data());
+      std::cerr << "fullback-team: cannot start " << args[0] << ": " << std::strerror(errno) << "\n";
+      _exit(127);
+    }
+    children.push_back(pid);
+    std::cerr << "fullback-team: started player " << unum << " (" << cfg.player(unum).role << "), pid " << pid << "\n";
+    if (k + 1 < o.count) std::this_thread::sleep_for(std::chrono::milliseconds(o.interval_ms));
+  }
+  if (o.dry_run) return 0;
+
+  int failures = 0;
+  std::size_t alive = children.size();
+  while (alive > 0) {
+    int sig = 0;
+    if (sigwait(&sigs, &sig) != 0) break;
+    if (sig == SIGINT || sig == SIGTERM) {
+      for (pid_t c : children) kill(c, SIGTERM);
+      continue;
+    }
+    int status = 0;
+    pid_t done;
+    while ((done = waitpid(-1, &status, WNOHANG)) > 0) {
+      --alive;
+      if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+        ++failures;
+        std::cerr << "fullback-team: player pid " << done << " ended with "
+                  << (WIFEXITED(status) ? "exit code " + std::to_string(WEXITSTATUS(status))
+                                        : "signal " + std::to_string(WTERMSIG(status)))
+                  << "\n";
+      }
+    }
+  }
+  return failures ? 1 : 0;
+}

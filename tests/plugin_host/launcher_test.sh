@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# fullback-team starts 11 players, goalie first, each with --team-config and --unum-role.
+# Usage: launcher_test.sh <fullback-team> <team file>
+set -euo pipefail
+launcher="$1"; team="$2"
+tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
+cat > "$tmp/fake-player" <<'PLAYER'
+#!/usr/bin/env bash
+echo "$*" >> "$(dirname "$0")/calls.txt"
+PLAYER
+chmod +x "$tmp/fake-player"
+"$launcher" --team "$team" --player "$tmp/fake-player" --interval-ms 20 --port 6111 --team-name Probe
+n=$(wc -l < "$tmp/calls.txt")
+[ "$n" -eq 11 ] || { echo "expected 11 players, got $n"; cat "$tmp/calls.txt"; exit 1; }
+# The goalie (player 1 in the shipped team) starts first.
+head -n1 "$tmp/calls.txt" | grep -q -- "--unum-role 1 " || { echo "goalie not first"; cat "$tmp/calls.txt"; exit 1; }
+grep -q -- "--team-config $(cd "$(dirname "$team")" && pwd)/$(basename "$team") --unum-role 7 --host 127.0.0.1 --port 6111 --team-name Probe" "$tmp/calls.txt" \
+  || { echo "unexpected arguments"; cat "$tmp/calls.txt"; exit 1; }
+for u in 1 2 3 4 5 6 7 8 9 10 11; do grep -q -- "--unum-role $u " "$tmp/calls.txt" || { echo "player $u missing"; exit 1; }; done
+# -n 3 starts three; a broken team file is refused with its position.
+rm "$tmp/calls.txt"
+"$launcher" --team "$team" --player "$tmp/fake-player" --interval-ms 0 -n 3
+[ "$(wc -l < "$tmp/calls.txt")" -eq 3 ] || { echo "-n 3 did not start 3"; exit 1; }
+printf '[team]\nname = "X"\nbogus = 1\n' > "$tmp/bad.toml"
+if out=$("$launcher" --team "$tmp/bad.toml" --player "$tmp/fake-player" 2>&1); then echo "bad team file accepted"; exit 1; fi
+echo "$out" | grep -q "bad.toml:3:1: unknown key 'bogus' in \[team\]" || { echo "unexpected error: $out"; exit 1; }
+echo "launcher test passed"
