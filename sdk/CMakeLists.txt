@@ -41,7 +41,8 @@ install(DIRECTORY include/ testkit/include/ DESTINATION ${CMAKE_INSTALL_INCLUDED
 install(EXPORT FullbackTargets NAMESPACE Fullback:: DESTINATION ${FULLBACK_CMAKE_INSTALL_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/FullbackConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/FullbackConfig.cmake
-  INSTALL_DESTINATION ${FULLBACK_CMAKE_INSTALL_DIR})
+  INSTALL_DESTINATION ${FULLBACK_CMAKE_INSTALL_DIR}
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_LIBDIR)
 # Before 1.0 a minor release may break the ABI, as the plugin loader judges it.
 if(PROJECT_VERSION_MAJOR EQUAL 0)
   set(fullback_compat SameMinorVersion)

@@ -57,3 +57,11 @@ gtest_discover_tests(plugin_host_test)
 # The team launcher, with a fake player that records its arguments.
 add_test(NAME fullback_team_launcher
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launcher_test.sh $<TARGET_FILE:fullback-team> ${PROJECT_SOURCE_DIR}/config/teams/starter.toml)
+
+# Install the SDK to a temporary prefix, build the student template against it, run its test.
+# Not under sanitizers: the installed libraries would need the sanitizer runtime preloaded.
+if(NOT FULLBACK_SANITIZE)
+  add_test(NAME plugin_template_out_of_tree
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-template.sh ${CMAKE_BINARY_DIR} ${CMAKE_GENERATOR})
+  set_tests_properties(plugin_template_out_of_tree PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
+endif()
