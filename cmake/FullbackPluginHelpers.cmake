@@ -14,10 +14,9 @@
 # plugin it defines FULLBACK_PLUGIN_FILE_<kind>_<name>="<path of the .so>" for a smoke test.
 include_guard(GLOBAL)
 
-set(FULLBACK_PLUGIN_KINDS move kick view predictor)
-
 function(fullback_add_plugin name)
   cmake_parse_arguments(PARSE_ARGV 1 ARG "" "KIND" "SOURCES;LINK")
+  set(FULLBACK_PLUGIN_KINDS move kick view predictor)
   if(NOT name MATCHES "^[a-z0-9_]+$")
     message(FATAL_ERROR "fullback_add_plugin: name '${name}' must use only a-z, 0-9 and _")
   endif()

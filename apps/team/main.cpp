@@ -1,5 +1,7 @@
 // fullback-team: starts a team's players from its team file, goalie first (like helios-base's
-// start.sh). Each player gets: --team-config FILE --unum-role N --host H --port P --team-name T.
+// start.sh). Each player gets: --team-config FILE --team T --host H --port P --version V, the
+// goalie also --goalie, and --log-dir/--log-level when the team file sets [log] dir. The player
+// takes its role from the number the server assigns, which follows this start order.
 //
 //   fullback-team --team config/teams/starter.toml [--host H] [--port P] [--team-name N] [-n NUM]
 //                 [--player PATH] [--interval-ms MS] [--dry-run] [-- extra player args]
@@ -40,15 +42,15 @@ int usage(std::ostream& os, int code) {
   return code;
 }
 
-// The player program: --player, $FULLBACK_PLAYER, next to this program (or the build tree's
-// apps/player), else fullback-player on PATH.
+// The player program: --player, $FULLBACK_PLAYER, next to this program (the build tree puts
+// both in <build>/bin), else fullback-player on PATH.
 std::string find_player(const Options& o, const char* argv0) {
   if (!o.player.empty()) return o.player;
   if (const char* env = std::getenv("FULLBACK_PLAYER"); env && *env) return env;
   std::error_code ec;
   fs::path self = fs::read_symlink("/proc/self/exe", ec);
   if (ec) self = fs::absolute(argv0);
-  for (const fs::path& c : {self.parent_path() / "fullback-player", self.parent_path() / "../player/fullback-player"})
+  for (const fs::path& c : {self.parent_path() / "fullback-player", self.parent_path() / "../bin/fullback-player"})
     if (fs::exists(c, ec)) return fs::weakly_canonical(c).string();
   return "fullback-player";
 }
@@ -114,8 +116,14 @@ int main(int argc, char** argv) {
   const auto order = cfg.start_order();
   for (int k = 0; k < o.count; ++k) {
     const int unum = order[static_cast<std::size_t>(k)];
-    std::vector<std::string> args{player, "--team-config", team_file, "--unum-role", std::to_string(unum),
-                                  "--host", host, "--port", std::to_string(port), "--team-name", team_name};
+    std::vector<std::string> args{player, "--team-config", team_file, "--team", team_name, "--host", host,
+                                  "--port", std::to_string(port), "--version", std::to_string(cfg.protocol_version)};
+    if (cfg.roles.at(cfg.player(unum).role).goalie) args.push_back("--goalie");
+    if (!cfg.log_dir.empty()) {
+      std::error_code ec;
+      fs::create_directories(cfg.log_dir, ec);
+      args.insert(args.end(), {"--log-dir", cfg.log_dir.string(), "--log-level", cfg.log_level});
+    }
     args.insert(args.end(), o.extra.begin(), o.extra.end());
     if (o.dry_run) {
       for (std::size_t i = 0; i < args.size(); ++i) std::cout << (i ? " " : "") << args[i];

@@ -5,6 +5,7 @@ add_library(fullback_plugin_host STATIC
   src/plugin_registry.cpp
   src/team_config.cpp
   src/plugin_decision_maker.cpp
+  src/team_decision_maker.cpp
 )
 add_library(Fullback::plugin_host ALIAS fullback_plugin_host)
 target_include_directories(fullback_plugin_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -41,6 +41,12 @@ SourcePos pos_of(const toml::node& n, std::string_view fallback_file) {
   return p;
 }
 
+SourcePos pos_of_key(const toml::key& k, std::string_view fallback_file) {
+  const auto& src = k.source();
+  return SourcePos{src.path ? *src.path : std::string(fallback_file), static_cast<int>(src.begin.line),
+                   static_cast<int>(src.begin.column)};
+}
+
 const char* type_name(const ParamValueData& d) {
   switch (d.index()) {
     case 0: return "bool";
@@ -71,6 +77,7 @@ Params Params::from_toml(std::string_view text, std::string_view source_name, st
   for (const auto& [key, node] : table) {
     ParamValue v;
     v.where = pos_of(node, source_name);
+    v.key_where = key.source().begin.line > 0 ? pos_of_key(key, source_name) : v.where;
     if (auto b = node.value_exact<bool>()) v.data = *b;
     else if (auto i = node.value_exact<std::int64_t>()) v.data = *i;
     else if (auto d = node.value_exact<double>()) v.data = *d;
@@ -194,7 +201,8 @@ void Params::check_all_read(const std::vector<std::string>& declared) const {
       if (std::find(known.begin(), known.end(), k) == known.end()) known.push_back(k);
     std::string list;
     for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-    throw ParamError(v.where.str() + ": unknown key '" + key + "' for " + owner_ + " (known: " + (list.empty() ? "none" : list) + ")");
+    const SourcePos& at = v.key_where.line > 0 || !v.key_where.file.empty() ? v.key_where : v.where;
+    throw ParamError(at.str() + ": unknown key '" + key + "' for " + owner_ + " (known: " + (list.empty() ? "none" : list) + ")");
   }
 }
 

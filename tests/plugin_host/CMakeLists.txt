@@ -43,7 +43,8 @@ add_executable(plugin_host_test
   config_test.cpp
   decision_maker_test.cpp
   predictor_swap_test.cpp
-  shipped_config_test.cpp)
+  shipped_config_test.cpp
+  team_decision_maker_test.cpp)
 target_link_libraries(plugin_host_test PRIVATE fullback_plugin_host fullback_testkit fullback_warnings GTest::gtest_main)
 target_compile_definitions(plugin_host_test PRIVATE
   FIXTURE_DIR="${FIXTURE_DIR}"

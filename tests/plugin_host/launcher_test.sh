@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# fullback-team starts 11 players, goalie first, each with --team-config and --unum-role.
+# fullback-team starts 11 players, goalie first, each with --team-config and the options
+# fullback-player accepts (--team, --host, --port, --version, --goalie for the goalie).
 # Usage: launcher_test.sh <fullback-team> <team file>
 set -euo pipefail
 launcher="$1"; team="$2"
@@ -13,10 +14,11 @@ chmod +x "$tmp/fake-player"
 n=$(wc -l < "$tmp/calls.txt")
 [ "$n" -eq 11 ] || { echo "expected 11 players, got $n"; cat "$tmp/calls.txt"; exit 1; }
 # The goalie (player 1 in the shipped team) starts first.
-head -n1 "$tmp/calls.txt" | grep -q -- "--unum-role 1 " || { echo "goalie not first"; cat "$tmp/calls.txt"; exit 1; }
-grep -q -- "--team-config $(cd "$(dirname "$team")" && pwd)/$(basename "$team") --unum-role 7 --host 127.0.0.1 --port 6111 --team-name Probe" "$tmp/calls.txt" \
+head -n1 "$tmp/calls.txt" | grep -q -- "--goalie" || { echo "goalie not first"; cat "$tmp/calls.txt"; exit 1; }
+[ "$(grep -c -- "--goalie" "$tmp/calls.txt")" -eq 1 ] || { echo "one goalie expected"; cat "$tmp/calls.txt"; exit 1; }
+abs_team="$(cd "$(dirname "$team")" && pwd)/$(basename "$team")"
+[ "$(grep -c -- "^--team-config $abs_team --team Probe --host 127.0.0.1 --port 6111 --version 19" "$tmp/calls.txt")" -eq 11 ] \
   || { echo "unexpected arguments"; cat "$tmp/calls.txt"; exit 1; }
-for u in 1 2 3 4 5 6 7 8 9 10 11; do grep -q -- "--unum-role $u " "$tmp/calls.txt" || { echo "player $u missing"; exit 1; }; done
 # -n 3 starts three; a broken team file is refused with its position.
 rm "$tmp/calls.txt"
 "$launcher" --team "$team" --player "$tmp/fake-player" --interval-ms 0 -n 3

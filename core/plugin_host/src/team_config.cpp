@@ -109,7 +109,11 @@ class TableReader {
       if (read_.count(key)) continue;
       std::string known;
       for (const auto& r : read_) known += (known.empty() ? "" : ", ") + r;
-      fail(pos(n), "unknown key '" + key + "' in " + where_ + " (known: " + known + ")");
+      const SourcePos at = k.source().begin.line > 0
+                               ? SourcePos{k.source().path ? *k.source().path : file_, static_cast<int>(k.source().begin.line),
+                                           static_cast<int>(k.source().begin.column)}
+                               : pos(n);
+      fail(at, "unknown key '" + key + "' in " + where_ + " (known: " + known + ")");
     }
   }
   const std::string& file() const { return file_; }
@@ -127,6 +131,10 @@ Params params_from_table(const toml::table* t, const std::string& file, const So
   for (const auto& [k, n] : *t) {
     ParamValue v;
     v.where = pos_of(n, file);
+    v.key_where = k.source().begin.line > 0
+                      ? SourcePos{k.source().path ? *k.source().path : file, static_cast<int>(k.source().begin.line),
+                                  static_cast<int>(k.source().begin.column)}
+                      : v.where;
     const std::string key(k.str());
     if (auto b = n.value_exact<bool>()) v.data = *b;
     else if (auto i = n.value_exact<std::int64_t>()) v.data = *i;

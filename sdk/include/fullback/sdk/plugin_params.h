@@ -37,15 +37,16 @@ class FULLBACK_SDK_API ParamError : public std::runtime_error {
 using ParamValueData = std::variant<bool, std::int64_t, double, std::string, std::vector<double>>;
 struct FULLBACK_SDK_API ParamValue {
   ParamValueData data;
-  SourcePos where;
+  SourcePos where{};      ///< the value (type and range errors)
+  SourcePos key_where{};  ///< the key (unknown-key errors); `where` when unknown
 };
 
 /// Options of one read. Designated initialisers read well: `{.min = 0, .max = 100, .fallback = 50}`.
 template <class T>
 struct ParamOptions {
-  std::optional<double> min;   ///< numbers: inclusive bounds; vectors: bounds of every element
-  std::optional<double> max;
-  std::optional<T> fallback;   ///< used when the key is absent; without it the key is required
+  std::optional<double> min{};   ///< numbers: inclusive bounds; vectors: bounds of every element
+  std::optional<double> max{};
+  std::optional<T> fallback{};   ///< used when the key is absent; without it the key is required
 };
 
 class FULLBACK_SDK_API Params {
