@@ -5,6 +5,8 @@ target_link_libraries(fullback_sim_core_testutil PUBLIC fullback_sim_core PRIVAT
 add_executable(sim_core_test
   fixture_replay_test.cpp
   referee_test.cpp
+  determinism_test.cpp
+  kick_prediction_test.cpp
 )
 target_compile_definitions(sim_core_test PRIVATE FULLBACK_SIM_TEST_DATA="${FULLBACK_TEST_DATA_DIR}")
 target_link_libraries(sim_core_test PRIVATE fullback_sim_core_testutil fullback_warnings GTest::gtest_main)

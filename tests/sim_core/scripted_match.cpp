@@ -13,9 +13,10 @@ constexpr double kShape[11][2] = {{-50, 0},  {-35, -20}, {-37, -7}, {-37, 7}, {-
                                   {-22, -7}, {-22, 7},   {-20, 20}, {-5, -10}, {-8, 10}};
 }  // namespace
 
-Simulator make_scripted_match(std::uint64_t seed, bool with_types) {
+Simulator make_scripted_match(std::uint64_t seed, bool with_types, int half_time_s) {
   GameParams gp;
   gp.server.penalty_shoot_outs = false;
+  gp.server.half_time = half_time_s;
   if (with_types) generate_player_types(gp, seed);
   Simulator sim(gp, SimulatorOptions{seed, true});
   for (const Side side : {Side::Left, Side::Right}) {
@@ -60,6 +61,10 @@ void command_scripted_players(Simulator& sim) {
     if ((s.time + i) % 3 == 0) c.turn_neck = TurnNeck{((s.time * 7 + i * 13) % 120) - 60.0 - p.neck};
     sim.apply(p.side, p.unum, c);
   }
+}
+
+void keep_playing(Simulator& sim) {
+  if (sim.state().play_mode == PlayMode::BeforeKickOff) sim.kick_off();
 }
 
 }  // namespace fullback::sim::test

@@ -10,10 +10,14 @@ namespace fullback::sim::test {
 
 /// Default server parameters (noise on), 18 generated player types, 22 players placed in a
 /// 4-4-2-like shape, kick-off done.
-Simulator make_scripted_match(std::uint64_t seed, bool with_types = true);
+/// half_time_s <= 0: no time limit (for long benchmark runs).
+Simulator make_scripted_match(std::uint64_t seed, bool with_types = true, int half_time_s = 300);
 
 /// Gives every enabled player its commands for this cycle (one body command, sometimes a
 /// turn_neck), as a client would between two steps.
 void command_scripted_players(Simulator& sim);
+
+/// Kicks off again after half time or a goal-less pause, so long runs keep playing.
+void keep_playing(Simulator& sim);
 
 }  // namespace fullback::sim::test
