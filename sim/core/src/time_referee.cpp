@@ -50,7 +50,8 @@ void analyse(SimContext& ctx) {
   const bool level = s.score[0] == s.score[1];
 
   if (s.time >= max_time) {
-    if (sp.penalty_shoot_outs && level) return;  // penalty shoot-out: not simulated
+    // A drawn game would go to penalties (physics.md §12.11); the shoot-out is not simulated,
+    // so the game ends here instead of running on forever.
     ctx.announce("time_up");
     referee::change_play_mode(ctx, PlayMode::TimeOver);
     return;
