@@ -9,6 +9,7 @@ add_library(fullback_sim_core STATIC
   src/offside_referee.cpp
   src/player_commands.cpp
   src/player_types.cpp
+  src/penalty_referee.cpp
   src/referee.cpp
   src/referee_actions.cpp
   src/simulator.cpp

@@ -10,6 +10,7 @@ add_executable(sim_core_test
   player_commands_test.cpp
   player_types_test.cpp
   full_match_test.cpp
+  penalty_test.cpp
 )
 target_compile_definitions(sim_core_test PRIVATE FULLBACK_SIM_TEST_DATA="${FULLBACK_TEST_DATA_DIR}")
 target_link_libraries(sim_core_test PRIVATE fullback_sim_core_testutil fullback_warnings GTest::gtest_main)

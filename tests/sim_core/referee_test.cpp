@@ -269,25 +269,3 @@ TEST(RefereeDisabled, CoachModeHasNoAutomaticDecisions) {
 }  // namespace
 }  // namespace fullback::sim::test
 
-namespace fullback::sim::test {
-namespace {
-
-TEST(RefereeTime, DrawnGameEndsEvenWithPenaltyShootOutsOn) {
-  GameParams gp = noise_free_params();
-  gp.server.half_time = 1;
-  gp.server.nr_extra_halfs = 0;
-  gp.server.penalty_shoot_outs = true;
-  Simulator sim(gp, SimulatorOptions{3, true});
-  sim.add_player(Side::Left, 1);
-  sim.add_player(Side::Right, 1);
-  for (int half = 0; half < 2; ++half) {
-    sim.kick_off();
-    sim.change_mode(PlayMode::PlayOn);
-    step_until_mode_changes(sim, 50);
-  }
-  EXPECT_EQ(sim.state().play_mode, PlayMode::TimeOver);
-  EXPECT_EQ(sim.state().time, 20);
-}
-
-}  // namespace
-}  // namespace fullback::sim::test

@@ -15,11 +15,7 @@ namespace {
 constexpr int kAfterFoulWait = 30;
 constexpr int kClearPlayerTime = 5;
 
-struct FoulCall {
-  bool charge = false;
-  bool yellow = false;
-  bool red = false;
-};
+}  // namespace
 
 FoulCall check_foul(SimContext& ctx, int tackler_index, bool foul) {
   auto& s = ctx.state;
@@ -62,6 +58,8 @@ FoulCall check_foul(SimContext& ctx, int tackler_index, bool foul) {
   }
   return call;
 }
+
+namespace {
 
 void call_foul(SimContext& ctx, const Player& tackler) {
   Vec2 pos = move_out_of_goal_area(Side::Neutral, truncate_to_pitch(tackler.pos));

@@ -33,6 +33,10 @@ constexpr bool is_penalty_mode(PM m) {
   return m >= PM::PenaltySetup_l && m <= PM::PenaltyScore_r;
 }
 
+constexpr bool is_penalty_over_mode(PM m) {
+  return m == PM::PenaltyMiss_l || m == PM::PenaltyMiss_r || m == PM::PenaltyScore_l || m == PM::PenaltyScore_r;
+}
+
 constexpr bool is_goal_kick(PM m) { return m == PM::GoalKick_l || m == PM::GoalKick_r; }
 
 /// Set plays with a drop-ball timer (kick-off, kick-in, free kicks, corner kicks).

@@ -14,6 +14,7 @@ void on_kick(SimContext& ctx, int kicker, double accel) {
   free_kick_referee::on_kick(ctx, kicker);
   touch_referee::on_kick(ctx, kicker, accel);
   catch_referee::on_kick(ctx, kicker);
+  penalty_referee::on_kick(ctx, kicker);
 }
 
 void on_failed_kick(SimContext& ctx, int kicker) { offside_referee::on_failed_action(ctx, kicker); }
@@ -24,6 +25,11 @@ void on_tackle(SimContext& ctx, int tackler, double accel, bool foul) {
   touch_referee::on_kick(ctx, tackler, accel);
   catch_referee::on_kick(ctx, tackler);
   foul_referee::on_tackle(ctx, tackler, foul);
+  if (is_penalty_mode(ctx.state.play_mode)) {
+    // The shoot-out referee checks fouls itself (the foul referee is idle in penalty modes).
+    const bool detected = !is_penalty_over_mode(ctx.state.play_mode) && foul_referee::check_foul(ctx, tackler, foul).any();
+    penalty_referee::on_tackle(ctx, tackler, detected);
+  }
 }
 
 void on_failed_tackle(SimContext& ctx, int tackler, bool) { offside_referee::on_failed_action(ctx, tackler); }
@@ -35,8 +41,15 @@ void on_ball_touched(SimContext& ctx, int player) {
   catch_referee::on_ball_touched(ctx, player);
 }
 
-void on_ball_caught(SimContext& ctx, int goalie) { catch_referee::on_ball_caught(ctx, goalie); }
-void on_ball_punched(SimContext& ctx, int goalie) { catch_referee::on_ball_punched(ctx, goalie); }
+void on_ball_caught(SimContext& ctx, int goalie) {
+  catch_referee::on_ball_caught(ctx, goalie);
+  penalty_referee::on_ball_caught(ctx, goalie);
+}
+
+void on_ball_punched(SimContext& ctx, int goalie) {
+  catch_referee::on_ball_punched(ctx, goalie);
+  penalty_referee::on_ball_caught(ctx, goalie);  // rcssserver treats a punch like a catch here
+}
 
 void analyse(SimContext& ctx) {
   time_referee::analyse(ctx);
@@ -46,6 +59,7 @@ void analyse(SimContext& ctx) {
   touch_referee::analyse(ctx);
   catch_referee::analyse(ctx);
   foul_referee::analyse(ctx);
+  penalty_referee::analyse(ctx);
 }
 
 void change_play_mode(SimContext& ctx, PlayMode mode) {
@@ -57,6 +71,7 @@ void change_play_mode(SimContext& ctx, PlayMode mode) {
     touch_referee::on_play_mode_change(ctx, mode);
     catch_referee::on_play_mode_change(ctx, mode);
     foul_referee::on_play_mode_change(ctx, mode);
+    penalty_referee::on_play_mode_change(ctx, mode);
   }
   switch (mode) {
     case PlayMode::KickOff_l: case PlayMode::KickIn_l: case PlayMode::FreeKick_l: case PlayMode::IndFreeKick_l:

@@ -61,8 +61,24 @@ void on_ball_punched(SimContext& ctx, int goalie);
 void analyse(SimContext& ctx);
 void on_play_mode_change(SimContext& ctx, PlayMode mode);
 }
+struct FoulCall {
+  bool charge = false;
+  bool yellow = false;
+  bool red = false;
+  bool any() const { return charge || yellow || red; }
+};
 namespace foul_referee {
+/// The foul checks of a successful tackle (physics.md §8.3), incl. charging the opponents.
+FoulCall check_foul(SimContext& ctx, int tackler, bool foul);
 void on_tackle(SimContext& ctx, int tackler, bool foul);
+void analyse(SimContext& ctx);
+void on_play_mode_change(SimContext& ctx, PlayMode mode);
+}
+
+namespace penalty_referee {
+void on_kick(SimContext& ctx, int kicker);
+void on_tackle(SimContext& ctx, int tackler, bool foul_detected);
+void on_ball_caught(SimContext& ctx, int goalie);
 void analyse(SimContext& ctx);
 void on_play_mode_change(SimContext& ctx, PlayMode mode);
 }

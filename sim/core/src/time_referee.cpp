@@ -50,8 +50,7 @@ void analyse(SimContext& ctx) {
   const bool level = s.score[0] == s.score[1];
 
   if (s.time >= max_time) {
-    // A drawn game would go to penalties (physics.md §12.11); the shoot-out is not simulated,
-    // so the game ends here instead of running on forever.
+    if (sp.penalty_shoot_outs && level) return;  // the penalty referee takes over
     ctx.announce("time_up");
     referee::change_play_mode(ctx, PlayMode::TimeOver);
     return;

@@ -69,6 +69,20 @@ struct FoulRefereeState {
   int after_foul_steps = 0;
 };
 
+struct PenaltyState {
+  bool started = false;
+  bool time_over = false;            ///< the shoot-out is decided; time_over at the next step
+  Side pen_side = Side::Left;        ///< the goal used (Left: the goal at x = -52.5)
+  Side taker_side = Side::Neutral;   ///< team taking the current kick
+  int timer = -1;
+  int kicks_taken = 0;
+  int last_taker = kNoPlayer;
+  std::array<std::uint16_t, 2> taken_mask{0, 0};  ///< per team: bit unum set once he took a kick
+  std::array<int, 2> scored{0, 0};   ///< penalty goals [l, r]
+  std::array<int, 2> missed{0, 0};
+  Vec2 prev_ball_pos;
+};
+
 struct RefereeState {
   TimeRefereeState time;
   BallStuckState stuck;
@@ -77,6 +91,7 @@ struct RefereeState {
   TouchState touch;
   CatchRefereeState catch_;
   FoulRefereeState foul;
+  PenaltyState penalty;
 };
 
 }  // namespace fullback::sim
