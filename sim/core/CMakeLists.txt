@@ -3,6 +3,7 @@ add_library(fullback_sim_core STATIC
   src/ball_stuck_referee.cpp
   src/catch_referee.cpp
   src/foul_referee.cpp
+  src/illegal_defense_referee.cpp
   src/kick_prediction.cpp
   src/free_kick_referee.cpp
   src/motion.cpp

@@ -269,3 +269,48 @@ TEST(RefereeDisabled, CoachModeHasNoAutomaticDecisions) {
 }  // namespace
 }  // namespace fullback::sim::test
 
+
+namespace fullback::sim::test {
+namespace {
+
+TEST(RefereeIllegalDefense, PackedDefenceIsPenalisedWhenEnabled) {
+  GameParams gp = noise_free_params();
+  gp.server.illegal_defense_number = 3;
+  gp.server.illegal_defense_duration = 5;
+  Simulator sim(gp, SimulatorOptions{3, true});
+  sim.add_player(Side::Left, 9);
+  for (int u = 2; u <= 4; ++u) {
+    sim.add_player(Side::Right, u);
+    sim.move_player(Side::Right, u, {45.0, -6.0 + 3.0 * u}, 180.0);
+  }
+  sim.move_player(Side::Left, 9, {20.0, 20.0}, 0.0);
+  sim.move_ball({20.5, 20.0});
+  sim.change_mode(PlayMode::PlayOn);
+  ASSERT_EQ(sim.apply_body(Side::Left, 9, Kick{5.0, 0.0}), CommandResult::Done);
+  sim.clear_messages();
+  const int steps = step_until_mode_changes(sim, 50);
+  EXPECT_EQ(steps, 5);
+  EXPECT_EQ(sim.state().play_mode, PlayMode::IllegalDefense_r);
+  EXPECT_EQ(sim.state().ball.pos, (Vec2{41.5, 0.0}));
+  EXPECT_TRUE(contains(message_texts(sim), "illegal_defense_r"));
+  EXPECT_EQ(step_until_mode_changes(sim, 50), 31);
+  EXPECT_EQ(sim.state().play_mode, PlayMode::FreeKick_l);
+}
+
+TEST(RefereeIllegalDefense, OffByDefault) {
+  Simulator sim(noise_free_params(), SimulatorOptions{3, true});
+  sim.add_player(Side::Left, 9);
+  for (int u = 2; u <= 6; ++u) {
+    sim.add_player(Side::Right, u);
+    sim.move_player(Side::Right, u, {45.0, -9.0 + 3.0 * u}, 180.0);
+  }
+  sim.move_player(Side::Left, 9, {20.0, 20.0}, 0.0);
+  sim.move_ball({20.5, 20.0});
+  sim.change_mode(PlayMode::PlayOn);
+  sim.apply_body(Side::Left, 9, Kick{5.0, 0.0});
+  for (int i = 0; i < 40; ++i) sim.step();
+  EXPECT_EQ(sim.state().play_mode, PlayMode::PlayOn);
+}
+
+}  // namespace
+}  // namespace fullback::sim::test

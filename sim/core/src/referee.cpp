@@ -14,6 +14,7 @@ void on_kick(SimContext& ctx, int kicker, double accel) {
   free_kick_referee::on_kick(ctx, kicker);
   touch_referee::on_kick(ctx, kicker, accel);
   catch_referee::on_kick(ctx, kicker);
+  illegal_defense_referee::on_kick(ctx, kicker);
   penalty_referee::on_kick(ctx, kicker);
 }
 
@@ -25,6 +26,7 @@ void on_tackle(SimContext& ctx, int tackler, double accel, bool foul) {
   touch_referee::on_kick(ctx, tackler, accel);
   catch_referee::on_kick(ctx, tackler);
   foul_referee::on_tackle(ctx, tackler, foul);
+  illegal_defense_referee::on_kick(ctx, tackler);
   if (is_penalty_mode(ctx.state.play_mode)) {
     // The shoot-out referee checks fouls itself (the foul referee is idle in penalty modes).
     const bool detected = !is_penalty_over_mode(ctx.state.play_mode) && foul_referee::check_foul(ctx, tackler, foul).any();
@@ -59,6 +61,7 @@ void analyse(SimContext& ctx) {
   touch_referee::analyse(ctx);
   catch_referee::analyse(ctx);
   foul_referee::analyse(ctx);
+  illegal_defense_referee::analyse(ctx);
   penalty_referee::analyse(ctx);
 }
 
@@ -71,6 +74,7 @@ void change_play_mode(SimContext& ctx, PlayMode mode) {
     touch_referee::on_play_mode_change(ctx, mode);
     catch_referee::on_play_mode_change(ctx, mode);
     foul_referee::on_play_mode_change(ctx, mode);
+    illegal_defense_referee::on_play_mode_change(ctx, mode);
     penalty_referee::on_play_mode_change(ctx, mode);
   }
   switch (mode) {

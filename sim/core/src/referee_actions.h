@@ -75,6 +75,11 @@ void analyse(SimContext& ctx);
 void on_play_mode_change(SimContext& ctx, PlayMode mode);
 }
 
+namespace illegal_defense_referee {
+void on_kick(SimContext& ctx, int kicker);
+void analyse(SimContext& ctx);
+void on_play_mode_change(SimContext& ctx, PlayMode mode);
+}
 namespace penalty_referee {
 void on_kick(SimContext& ctx, int kicker);
 void on_tackle(SimContext& ctx, int tackler, bool foul_detected);

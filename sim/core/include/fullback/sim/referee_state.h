@@ -69,6 +69,14 @@ struct FoulRefereeState {
   int after_foul_steps = 0;
 };
 
+struct IllegalDefenseState {
+  int last_kick_time = -1;
+  Side last_kicker_side = Side::Neutral;
+  int left_counter = 0;              ///< consecutive steps with too many left defenders in the zone
+  int right_counter = 0;
+  int after_call_steps = 0;
+};
+
 struct PenaltyState {
   bool started = false;
   bool time_over = false;            ///< the shoot-out is decided; time_over at the next step
@@ -91,6 +99,7 @@ struct RefereeState {
   TouchState touch;
   CatchRefereeState catch_;
   FoulRefereeState foul;
+  IllegalDefenseState illegal_defense;
   PenaltyState penalty;
 };
 
