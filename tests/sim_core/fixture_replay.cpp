@@ -1,6 +1,7 @@
 #include "fixture_replay.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -36,11 +37,13 @@ double angle_error(double a, double b) { return std::fabs(normalize_deg(a - b));
 
 class Replayer {
  public:
-  Replayer(const std::vector<Json>& lines, const ReplayTolerance& tol) : lines_(lines), tol_(tol) {}
+  Replayer(const std::vector<Json>& lines, const ReplayTolerance& tol, const std::function<void(GameParams&)>& tweak)
+      : lines_(lines), tol_(tol), tweak_(tweak) {}
 
   ReplayErrors run() {
     const Json& header = lines_.at(0);
     GameParams gp = params_from_header(header);
+    if (tweak_) tweak_(gp);
     SimulatorOptions opt;
     opt.seed = 42;
     opt.referee = !gp.server.coach || gp.server.coach_w_referee;
@@ -156,6 +159,7 @@ class Replayer {
         ++errors_.flag_mismatches;
         fail(where + " " + key + " flags");
       }
+      if (rec.has("sense_body") && rec["sense_body"].has(key)) compare_sense_body(p, rec["sense_body"][key].text(), where + " " + key);
       if (key == main_key_ && rec.has("counts")) {
         const Json& c = rec["counts"];
         const int mine[9] = {p.counts.kick, p.counts.dash, p.counts.turn, p.counts.catch_, p.counts.move,
@@ -185,6 +189,26 @@ class Replayer {
     }
   }
 
+  // The parts of sense_body that come from the simulation state rather than the sensor code.
+  void compare_sense_body(const Player& p, const std::string& sb, const std::string& where) {
+    const auto c = sb.find("(collision ");
+    const auto t = sb.find("(tackle (expires ");
+    if (c == std::string::npos || t == std::string::npos) return;
+    const std::string coll = sb.substr(c, sb.find(") (foul", c) - c);
+    const bool ball = coll.find("(ball)") != std::string::npos;
+    const bool player = coll.find("(player)") != std::string::npos;
+    const bool post = coll.find("(post)") != std::string::npos;
+    int expires = -1, count = -1;
+    std::sscanf(sb.c_str() + t, "(tackle (expires %d) (count %d))", &expires, &count);
+    ++errors_.sense_body_checked;
+    if (ball != p.collided_ball || player != p.collided_player || post != p.collided_post ||
+        expires != p.tackle_cycles || count != p.counts.tackle) {
+      ++errors_.sense_body_mismatches;
+      fail(where + " sense_body " + coll + " tackle " + std::to_string(p.tackle_cycles) + "/" +
+           std::to_string(p.counts.tackle));
+    }
+  }
+
   void compare_messages(const Simulator& sim, const Json& rec) {
     std::vector<std::string> expected;
     if (rec.has("msgs") && rec["msgs"].has(main_key_)) {
@@ -209,6 +233,7 @@ class Replayer {
 
   const std::vector<Json>& lines_;
   ReplayTolerance tol_;
+  std::function<void(GameParams&)> tweak_;
   ReplayErrors errors_;
   std::string left_team_, right_team_;
   const Player* main_ = nullptr;
@@ -300,10 +325,11 @@ void apply_trainer_command(Simulator& sim, const std::string& command, const std
   }
 }
 
-ReplayErrors replay_fixture(const std::string& path, const ReplayTolerance& tol) {
+ReplayErrors replay_fixture(const std::string& path, const ReplayTolerance& tol,
+                            const std::function<void(GameParams&)>& tweak) {
   const std::vector<Json> lines = read_json_lines(path);
   if (lines.size() < 2) throw std::runtime_error(path + ": no records");
-  return Replayer(lines, tol).run();
+  return Replayer(lines, tol, tweak).run();
 }
 
 }  // namespace fullback::sim::test

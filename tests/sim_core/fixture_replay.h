@@ -1,6 +1,7 @@
 #pragma once
 // Replays a recorded rcssserver scenario (tests/data/physics/*.jsonl) on the Simulator and
 // measures how far the simulated states are from the recorded ones.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ struct ReplayErrors {
   int message_mismatches = 0;
   int count_mismatches = 0;   ///< main player's command counters
   int flag_mismatches = 0;    ///< k / t flags
+  int sense_body_checked = 0;
+  int sense_body_mismatches = 0;  ///< (collision ...) and (tackle (expires) (count)) of every player
   std::vector<std::string> failures;  ///< first few human-readable mismatches
 };
 
@@ -32,8 +35,10 @@ struct ReplayTolerance {
   double stamina = 1e-3;   ///< plus 5e-6 relative: the fullstate prints 6 significant digits
 };
 
-/// Replays one fixture; throws std::runtime_error for unreadable input.
-ReplayErrors replay_fixture(const std::string& path, const ReplayTolerance& tol = {});
+/// Replays one fixture; throws std::runtime_error for unreadable input. `tweak` may change the
+/// parameters read from the header (used to check that wrong physics is detected).
+ReplayErrors replay_fixture(const std::string& path, const ReplayTolerance& tol = {},
+                            const std::function<void(GameParams&)>& tweak = {});
 
 /// The simulator parameters of a fixture header (server_options, player_type_0).
 GameParams params_from_header(const Json& header);
