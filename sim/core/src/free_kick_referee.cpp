@@ -6,6 +6,7 @@
 #include <fullback/sim/field.h>
 #include <fullback/sim/referee.h>
 
+#include "motion.h"
 #include "play_mode_rules.h"
 #include "referee_actions.h"
 
@@ -140,7 +141,7 @@ void analyse(SimContext& ctx) {
     if (!in_penalty_area(ctx, Side::Neutral, s.ball.pos)) {
       referee::change_play_mode(ctx, PlayMode::PlayOn);
     } else if (st.kick_taken && ctx.sp().proper_goal_kicks) {
-      if (s.ball.vel.length() < ctx.sp().stopped_ball_vel) {
+      if (len(s.ball.vel) < ctx.sp().stopped_ball_vel) {
         const Side taker = s.players[st.kick_taker].side;
         if (st.goal_kick_count >= ctx.sp().max_goal_kicks) award_free_kick(ctx, opposite(taker), s.ball.pos);
         else award_goal_kick(ctx, taker, s.ball.pos);

@@ -79,21 +79,21 @@ MotionModel player_model(const SimContext& ctx, const Player& p) {
 
 bool move_object(SimContext& ctx, Vec2& pos, Vec2& vel, Vec2& accel, const MotionModel& m) {
   if (accel.x != 0.0 || accel.y != 0.0) {
-    const double a = accel.length();
+    const double a = len(accel);
     if (a > m.accel_max) accel *= m.accel_max / a;
     vel += accel;
-    const double v = vel.length();
+    const double v = len(vel);
     if (v > m.speed_max) vel *= m.speed_max / v;
   }
 
   // Movement noise (the draws are made even when rand = 0, as the server does).
-  const double max_rnd = m.rand * vel.length();
+  const double max_rnd = m.rand * len(vel);
   const double nr = ctx.rng.uniform(0.0, max_rnd);
   const double na = ctx.rng.uniform(-M_PI, M_PI);
   vel += polar_rad(nr, na);
 
   if (ctx.state.wind_rand >= field::kEps) {
-    const double speed = vel.length();
+    const double speed = len(vel);
     const double k = speed / (m.weight * field::kWindWeight);
     const double wx = ctx.state.wind.x + ctx.rng.uniform(-ctx.state.wind_rand, ctx.state.wind_rand);
     const double wy = ctx.state.wind.y + ctx.rng.uniform(-ctx.state.wind_rand, ctx.state.wind_rand);
@@ -103,16 +103,16 @@ bool move_object(SimContext& ctx, Vec2& pos, Vec2& vel, Vec2& accel, const Motio
   bool post_hit = false;
   const double gw = ctx.sp().goal_width;
   Circle post = post_for(pos, m.size, gw);
-  while ((pos - post.center).length() < post.radius) {
+  while (len((pos - post.center)) < post.radius) {
     Vec2 diff = pos - post.center;
     if (diff.x == 0.0 && diff.y == 0.0) {
       diff = polar_rad(post.radius, ctx.rng.uniform(-M_PI, M_PI));
     } else {
-      diff = diff.with_length(post.radius);
+      diff = with_len(diff, post.radius);
     }
     pos = post.center + diff;
-    while ((pos - post.center).length() < post.radius) {
-      diff = diff.with_length(diff.length() * 1.01);
+    while (len((pos - post.center)) < post.radius) {
+      diff = with_len(diff, len(diff) * 1.01);
       pos = post.center + diff;
     }
     if (vel.x != 0.0 || vel.y != 0.0) {
@@ -145,7 +145,7 @@ bool move_object(SimContext& ctx, Vec2& pos, Vec2& vel, Vec2& accel, const Motio
     new_pos = pos + rem;
     post = post_for(pos, m.size, gw);
     second = post_for(new_pos, m.size, gw);
-    vel = polar_rad(vel.length(), dir_rad(rem));
+    vel = polar_rad(len(vel), dir_rad(rem));
     post_hit = true;
   }
 

@@ -6,6 +6,7 @@
 #include <fullback/sim/field.h>
 #include <fullback/sim/referee.h>
 
+#include "motion.h"
 #include "play_mode_rules.h"
 #include "referee_actions.h"
 
@@ -73,10 +74,10 @@ void check_players_after_offside(SimContext& ctx) {
   const double margin = ctx.sp().offside_kick_margin;
   for (Player& p : s.players) {
     if (!p.enabled || p.side != offender) continue;
-    if (p.pos.dist(st.offside_pos) <= 2.5) {
+    if (dist(p.pos, st.offside_pos) <= 2.5) {
       Vec2 d = p.pos - st.offside_pos;
       if (d.x == 0.0 && d.y == 0.0) d = {kEps, kEps};
-      move_player_to(p, st.offside_pos + d.with_length(2.5));
+      move_player_to(p, st.offside_pos + with_len(d, 2.5));
     }
     const bool inside = p.pos.x >= left && p.pos.x <= right && p.pos.y >= -kHalfWidth && p.pos.y <= kHalfWidth;
     if (!inside) {

@@ -6,6 +6,7 @@
 #include <fullback/sim/field.h>
 #include <fullback/sim/referee.h>
 
+#include "motion.h"
 #include "play_mode_rules.h"
 #include "referee_actions.h"
 
@@ -91,8 +92,8 @@ void foul(SimContext& ctx, Side side) {
 
 bool in_circle(const SimContext& ctx, const Player& p, Vec2& edge) {
   const double r = kKickOffClearDistance - ctx.type_of(p).player_size;
-  if (p.pos.length() <= r) return true;
-  edge = p.pos.with_length(r);
+  if (len(p.pos) <= r) return true;
+  edge = with_len(p.pos, r);
   return false;
 }
 
@@ -110,7 +111,7 @@ bool check_players(SimContext& ctx, Side side) {
       goalie = &p;
       continue;
     }
-    if (p.pos.length() > kKickOffClearDistance - ctx.type_of(p).player_size) {
+    if (len(p.pos) > kKickOffClearDistance - ctx.type_of(p).player_size) {
       ++outside;
       outside_player = &p;
     }
@@ -119,12 +120,12 @@ bool check_players(SimContext& ctx, Side side) {
   bool ok = true;
   if (side == st.taker_side) {
     if (outside == 0) {
-      if (is_setup(pm) && goalie->pos.dist(s.ball.pos) <= 2.0) outside_player = goalie;
+      if (is_setup(pm) && dist(goalie->pos, s.ball.pos) <= 2.0) outside_player = goalie;
     } else if (std::fabs(goalie->pos.x) < kHalfLength - 1.5 || std::fabs(goalie->pos.y) < kPenaltyAreaWidth / 2 - 1.5) {
       ok = false;
     } else if (outside > 1) {
       ok = false;
-    } else if (is_setup(pm) && outside == 1 && outside_player->pos.dist(s.ball.pos) > 2.0) {
+    } else if (is_setup(pm) && outside == 1 && dist(outside_player->pos, s.ball.pos) > 2.0) {
       ok = false;
     }
   } else {
@@ -172,14 +173,14 @@ void place_taker_team(SimContext& ctx) {
     Player& p = s.players[i];
     if (!p.enabled || p.side != st.taker_side) continue;
     if (i == taker) {
-      if (!taken && p.pos.dist(s.ball.pos) > 2.0) {
+      if (!taken && dist(p.pos, s.ball.pos) > 2.0) {
         Vec2 d = p.pos - s.ball.pos;
         if (d.x == 0.0 && d.y == 0.0) d = {kEps, kEps};
-        move_player_to(p, s.ball.pos + d.with_length(2.0));
+        move_player_to(p, s.ball.pos + with_len(d, 2.0));
       }
     } else if (p.goalie) {
       const Vec2 wait{gx, p.pos.y > 0.0 ? 25.0 : -25.0};
-      if (p.pos.dist(wait) > 2.0) move_player_to(p, wait + (p.pos - wait).with_length(2.0));
+      if (dist(p.pos, wait) > 2.0) move_player_to(p, wait + with_len((p.pos - wait), 2.0));
     } else {
       Vec2 edge;
       if (!in_circle(ctx, p, edge)) move_player_to(p, edge);

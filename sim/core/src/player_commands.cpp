@@ -35,7 +35,7 @@ void mark_legs(Player& p) {
 
 double speed_rate(const SimContext& ctx) {
   const auto& sp = ctx.sp();
-  return 0.5 + 0.5 * (ctx.state.ball.vel.length() / (sp.ball_speed_max * sp.ball_decay));
+  return 0.5 + 0.5 * (detail::len(ctx.state.ball.vel) / (sp.ball_speed_max * sp.ball_decay));
 }
 
 }  // namespace
@@ -76,7 +76,7 @@ CommandResult apply_command(SimContext& ctx, int index, const Turn& c) {
   const double moment = std::clamp(c.moment, sp.minmoment, sp.maxmoment) * kDeg2Rad;
   const double r = detail::player_rand(ctx, p);
   const double noise = 1.0 + ctx.rng.uniform(-r, r);
-  const double turn = noise * moment / (1.0 + ctx.type_of(p).inertia_moment * p.vel.length());
+  const double turn = noise * moment / (1.0 + ctx.type_of(p).inertia_moment * detail::len(p.vel));
   p.body_next = normalize_rad(p.body * kDeg2Rad + turn) * kRad2Deg;
   ++p.counts.turn;
   p.body_done = true;
@@ -105,7 +105,7 @@ CommandResult apply_command(SimContext& ctx, int index, const Kick& c) {
   const double body = p.body * kDeg2Rad;
   const Vec2 rpos = s.ball.pos - p.pos;
   const double dir_diff = std::fabs(normalize_rad(detail::dir_rad(rpos) - body));
-  const double dist_ball = rpos.length() - t.player_size - sp.ball_size;
+  const double dist_ball = detail::len(rpos) - t.player_size - sp.ball_size;
   const double eff = power * t.kick_power_rate *
                      (1.0 - 0.25 * dir_diff / M_PI - 0.25 * dist_ball / t.kickable_margin);
   Vec2 accel = polar_rad(eff, body + dir);
@@ -117,7 +117,7 @@ CommandResult apply_command(SimContext& ctx, int index, const Kick& c) {
 
   s.ball_holder = kNoPlayer;
   s.ball.accel += accel;
-  if (ctx.referee) referee::on_kick(ctx, index, accel.length());
+  if (ctx.referee) referee::on_kick(ctx, index, detail::len(accel));
   ++p.counts.kick;
   return CommandResult::Done;
 }
@@ -174,7 +174,7 @@ CommandResult apply_command(SimContext& ctx, int index, const Tackle& c) {
 
   s.ball_holder = kNoPlayer;
   s.ball.accel += accel;
-  if (ctx.referee) referee::on_tackle(ctx, index, accel.length(), foul);
+  if (ctx.referee) referee::on_tackle(ctx, index, detail::len(accel), foul);
   return CommandResult::Done;
 }
 
@@ -208,8 +208,8 @@ CommandResult apply_command(SimContext& ctx, int index, const Catch& c) {
   p.goalie_moves = 0;
   if (success) {
     Vec2 to_ball = s.ball.pos - p.pos;
-    const double mag = to_ball.length() - sp.ball_size - t.player_size;
-    to_ball = to_ball.with_length(mag);
+    const double mag = detail::len(to_ball) - sp.ball_size - t.player_size;
+    to_ball = detail::with_len(to_ball, mag);
     p.pos += to_ball;
     p.body_next = to_ball.dir_deg();
     p.vel = {};

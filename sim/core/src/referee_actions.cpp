@@ -162,10 +162,10 @@ void place_players_in_their_field(SimContext& ctx) {
     }
     if (p.side != s.kick_off_side) {
       const double r = kKickOffClearDistance + size;
-      if (p.pos.length() <= r) {
+      if (len(p.pos) <= r) {
         Vec2 d = p.pos;
         if (d.x == 0.0 && d.y == 0.0) d = {kEps, kEps};
-        move_player_to(p, d.with_length(r));
+        move_player_to(p, with_len(d, r));
       }
     }
   }
@@ -196,10 +196,10 @@ void clear_players_from_ball(SimContext& ctx, Side side) {
       if (side != Side::Neutral && p.side != side) continue;
       if (indirect && std::fabs(p.pos.x) >= kHalfLength) continue;
       const double r = clear_dist + ctx.type_of(p).player_size;
-      if (ball.dist(p.pos) > r) continue;
+      if (dist(ball, p.pos) > r) continue;
       Vec2 d = p.pos - ball;
       if (d.x == 0.0 && d.y == 0.0) d = {kEps, kEps};
-      Vec2 q = ball + d.with_length(r + 1.0e-5);
+      Vec2 q = ball + with_len(d, r + 1.0e-5);
       if (ball_at_corner && std::fabs(q.x) > kHalfLength && std::fabs(q.y) > kHalfWidth) q = mirror(q);
       if (indirect && std::fabs(q.x) > kHalfLength) {
         const double tangent = (q.y - ball.y) / (q.x - ball.x);

@@ -172,19 +172,19 @@ void resolve_collisions(SimContext& ctx) {
     const Vec2 mid = (pa + pb) / 2.0;
     Vec2 ma = pa - mid, mb = pb - mid;
     const double half = (sa + sb) / 2.0 + field::kEps;
-    if (pa == pb || (ma.length() < field::kEps && mb.length() < field::kEps)) {
+    if (pa == pb || (detail::len(ma) < field::kEps && detail::len(mb) < field::kEps)) {
       const double ang = ctx.rng.uniform(-M_PI, M_PI);
       ma = polar_rad(half, ang);
       mb = polar_rad(half, normalize_rad(ang + M_PI));
     } else {
-      ma = ma.with_length(half);
-      mb = mb.with_length(half);
+      ma = detail::with_len(ma, half);
+      mb = detail::with_len(mb, half);
     }
     Vec2 na = mid + ma, nb = mid + mb;
     const double d2 = (sa + sb) * (sa + sb);
     for (int k = 0; k < 10 && na.dist2(nb) < d2; ++k) {
-      ma = ma.with_length(ma.length() * 1.0001);
-      mb = mb.with_length(mb.length() * 1.0001);
+      ma = detail::with_len(ma, detail::len(ma) * 1.0001);
+      mb = detail::with_len(mb, detail::len(mb) * 1.0001);
       na = mid + ma;
       nb = mid + mb;
     }
@@ -214,7 +214,7 @@ void resolve_collisions(SimContext& ctx) {
           if (s.ball.pos == p.pos) {
             b2p = polar_rad(r + field::kEps, ctx.rng.uniform(-M_PI, M_PI));
           } else {
-            b2p = (p.pos - s.ball.pos).with_length(r + field::kEps);
+            b2p = detail::with_len((p.pos - s.ball.pos), r + field::kEps);
           }
           collide(kBall, s.ball.pos);
           collide(i, s.ball.pos + b2p);
