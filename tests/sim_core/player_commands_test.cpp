@@ -153,3 +153,37 @@ TEST(Fouls, FoulTackleOnDribblerGivesFoulChargeAndYellowCard) {
 
 }  // namespace
 }  // namespace fullback::sim::test
+
+namespace fullback::sim::test {
+namespace {
+
+TEST(BadInput, NonFiniteArgumentsAreIgnored) {
+  Simulator sim(noise_free_params(), SimulatorOptions{9, false});
+  sim.add_player(Side::Left, 1);
+  sim.move_ball({0.5, 0.0});  // the ball first: a player put on top of it would be pushed away
+  sim.move_player(Side::Left, 1, {0.0, 0.0}, 0.0);
+  sim.change_mode(PlayMode::PlayOn);
+  const double nan = std::nan("");
+  EXPECT_EQ(sim.apply_body(Side::Left, 1, Kick{nan, 0.0}), CommandResult::Ignored);
+  EXPECT_EQ(sim.apply_body(Side::Left, 1, Dash{100.0, INFINITY}), CommandResult::Ignored);
+  EXPECT_EQ(sim.turn_neck(Side::Left, 1, TurnNeck{nan}), CommandResult::Ignored);
+  sim.move_ball({nan, 0.0});
+  sim.move_player(Side::Left, 1, {0.0, nan});
+  EXPECT_EQ(sim.apply_body(Side::Left, 7, Turn{10}), CommandResult::NoSuchPlayer);
+  EXPECT_EQ(sim.apply_body(Side::Left, 99, Turn{10}), CommandResult::NoSuchPlayer);
+  sim.step();
+  EXPECT_EQ(sim.state().ball.pos, (Vec2{0.5, 0.0}));
+  EXPECT_EQ(sim.state().player(Side::Left, 1).pos, (Vec2{0.0, 0.0}));
+}
+
+TEST(GoalPost, BallBouncesOffThePost) {
+  Simulator sim(noise_free_params(), SimulatorOptions{9, false});
+  sim.change_mode(PlayMode::PlayOn);
+  sim.move_ball({50.0, 7.07}, {1.5, 0.0});  // straight at the centre of the upper right post
+  for (int i = 0; i < 3; ++i) sim.step();
+  EXPECT_LT(sim.state().ball.vel.x, 0.0);
+  EXPECT_LT(sim.state().ball.pos.x, 52.44 - 0.145);
+}
+
+}  // namespace
+}  // namespace fullback::sim::test

@@ -38,6 +38,12 @@ double speed_rate(const SimContext& ctx) {
   return 0.5 + 0.5 * (detail::len(ctx.state.ball.vel) / (sp.ball_speed_max * sp.ball_decay));
 }
 
+// Non-finite arguments (NaN, inf) would poison the state; the command is ignored instead.
+template <class... T>
+bool finite(T... v) {
+  return (std::isfinite(v) && ...);
+}
+
 }  // namespace
 
 bool ball_kickable(const SimContext& ctx, const Player& p) {
@@ -46,6 +52,7 @@ bool ball_kickable(const SimContext& ctx, const Player& p) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const Dash& c) {
+  if (!finite(c.power, c.dir)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.body_done) return CommandResult::Ignored;
   dash_leg(ctx, p, p.leg_l, c.power, c.dir);
@@ -54,6 +61,9 @@ CommandResult apply_command(SimContext& ctx, int index, const Dash& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const BipedalDash& c) {
+  if ((c.left && !finite(c.left->power, c.left->dir)) || (c.right && !finite(c.right->power, c.right->dir))) {
+    return CommandResult::Ignored;
+  }
   // Leg forms only check the legs' own marks (protocol.md §7.1 quirk).
   Player& p = ctx.player(index);
   bool any = false;
@@ -69,6 +79,7 @@ CommandResult apply_command(SimContext& ctx, int index, const BipedalDash& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const Turn& c) {
+  if (!finite(c.moment)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.body_done) return CommandResult::Ignored;
   const auto& sp = ctx.sp();
@@ -84,6 +95,7 @@ CommandResult apply_command(SimContext& ctx, int index, const Turn& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const Kick& c) {
+  if (!finite(c.power, c.dir)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.body_done) return CommandResult::Ignored;
   auto& s = ctx.state;
@@ -123,6 +135,7 @@ CommandResult apply_command(SimContext& ctx, int index, const Kick& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const Tackle& c) {
+  if (!finite(c.dir)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.body_done) return CommandResult::Ignored;
   auto& s = ctx.state;
@@ -179,6 +192,7 @@ CommandResult apply_command(SimContext& ctx, int index, const Tackle& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const Catch& c) {
+  if (!finite(c.dir)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.body_done) return CommandResult::Ignored;
   auto& s = ctx.state;
@@ -237,6 +251,7 @@ CommandResult apply_command(SimContext& ctx, int index, const Catch& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const Move& c) {
+  if (!finite(c.x, c.y)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.body_done) return CommandResult::Ignored;
   auto& s = ctx.state;
@@ -272,6 +287,7 @@ CommandResult apply_command(SimContext& ctx, int index, const BodyCommand& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const TurnNeck& c) {
+  if (!finite(c.moment)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.neck_done) return CommandResult::Ignored;
   const auto& sp = ctx.sp();
@@ -293,6 +309,7 @@ CommandResult apply_command(SimContext& ctx, int index, const ChangeView& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const ChangeFocus& c) {
+  if (!finite(c.ddist, c.ddir)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   const double half = visible_angle_deg(p.view_width, ctx.sp().visible_angle) * 0.5;
   p.focus_dist = std::clamp(p.focus_dist + c.ddist, 0.0, 40.0);
@@ -302,6 +319,7 @@ CommandResult apply_command(SimContext& ctx, int index, const ChangeFocus& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const PointTo& c) {
+  if (!finite(c.dist, c.dir)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.arm_timer < ctx.sp().point_to_ban) return CommandResult::Ignored;
   p.arm_target = p.pos + Vec2::polar(c.dist, p.body + p.neck + c.dir);

@@ -182,6 +182,7 @@ void Simulator::change_mode(PlayMode mode) {
 }
 
 void Simulator::move_ball(Vec2 pos, Vec2 vel) {
+  if (!std::isfinite(pos.x) || !std::isfinite(pos.y) || !std::isfinite(vel.x) || !std::isfinite(vel.y)) return;
   state_.ball_holder = kNoPlayer;
   state_.ball.pos = pos;
   state_.ball.vel = vel;
@@ -190,6 +191,10 @@ void Simulator::move_ball(Vec2 pos, Vec2 vel) {
 
 void Simulator::move_player(Side side, int unum, Vec2 pos, std::optional<double> body, std::optional<Vec2> vel) {
   if (side == Side::Neutral || unum < 1 || unum > kTeamSize) return;
+  if (!std::isfinite(pos.x) || !std::isfinite(pos.y) || (body && !std::isfinite(*body)) ||
+      (vel && (!std::isfinite(vel->x) || !std::isfinite(vel->y)))) {
+    return;
+  }
   Player& p = state_.player(side, unum);
   p.pos = pos;
   if (body) {
