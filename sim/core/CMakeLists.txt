@@ -3,12 +3,14 @@ add_library(fullback_sim_core STATIC
   src/ball_stuck_referee.cpp
   src/catch_referee.cpp
   src/foul_referee.cpp
+  src/illegal_defense_referee.cpp
   src/kick_prediction.cpp
   src/free_kick_referee.cpp
   src/motion.cpp
   src/offside_referee.cpp
   src/player_commands.cpp
   src/player_types.cpp
+  src/penalty_referee.cpp
   src/referee.cpp
   src/referee_actions.cpp
   src/simulator.cpp

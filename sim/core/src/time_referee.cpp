@@ -50,7 +50,7 @@ void analyse(SimContext& ctx) {
   const bool level = s.score[0] == s.score[1];
 
   if (s.time >= max_time) {
-    if (sp.penalty_shoot_outs && level) return;  // penalty shoot-out: not simulated
+    if (sp.penalty_shoot_outs && level) return;  // the penalty referee takes over
     ctx.announce("time_up");
     referee::change_play_mode(ctx, PlayMode::TimeOver);
     return;
