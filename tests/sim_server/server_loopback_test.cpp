@@ -20,7 +20,8 @@ using testing::UdpTestClient;
 
 ServerConfig make_config(std::vector<const char*> extra) {
   std::vector<const char*> args = {"server::port=0", "server::coach_port=0", "server::olcoach_port=0",
-                                   "server::game_logging=false", "player::random_seed=42", "--seed", "1",
+                                   "server::game_logging=false", "server::text_logging=false",
+                                   "player::random_seed=42", "--seed", "1",
                                    "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   std::string error;
@@ -85,7 +86,20 @@ TEST(ServerLoopback, PlayerInitReplySequence) {
     auto m = c.recv(2000);
     ASSERT_TRUE(m) << "missing reply " << i;
     EXPECT_EQ(testing::shape(*m), testing::shape(expected[i])) << *m;
-    if (i == 0 || i == 2 || i == 3 || i == 21) { EXPECT_EQ(*m, expected[i]); }
+    // Everything but the port numbers is identical, including the 17 random player types
+    // (player::random_seed=42).
+    if (i == 1) {
+      auto without_ports = [](std::string s) {
+        for (const char* key : {"(coach_port ", "(olcoach_port ", "(port "}) {
+          const auto b = s.find(key);
+          if (b != std::string::npos) s.erase(b, s.find(')', b) - b);
+        }
+        return s;
+      };
+      EXPECT_EQ(without_ports(*m), without_ports(expected[i]));
+    } else {
+      EXPECT_EQ(*m, expected[i]);
+    }
   }
   EXPECT_NE(c.dedicated_port(), 0);
   EXPECT_NE(c.dedicated_port(), port);
