@@ -3,6 +3,7 @@ add_executable(sim_server_test
   game_log_test.cpp
   init_parser_test.cpp
   param_messages_test.cpp
+  see_replay_test.cpp
   sensors_test.cpp
   server_loopback_test.cpp
 )
