@@ -27,6 +27,8 @@ bool state_from_fullstate(const std::string& msg, MatchState& st, ViewWidth& wid
   st.time = static_cast<int>(num(t[2]));
   for (std::size_t i = 0; i + 1 < n; ++i) {
     if (t[i] == "vmode") width = parse_view_width(t[i + 2]).value_or(ViewWidth::Normal);
+    if (t[i] == "pmode") st.play_mode = parse_play_mode(t[i + 1]).value_or(PlayMode::PlayOn);
+    if (t[i] == "score" && t[i + 1] != "(") st.score = {static_cast<int>(num(t[i + 1])), static_cast<int>(num(t[i + 2]))};
     if (t[i] == "(" && t[i + 1] == "(" && t[i + 2] == "b" && t[i + 3] == ")") {
       st.ball.pos = {num(t[i + 4]), num(t[i + 5])};
       st.ball.vel = {num(t[i + 6]), num(t[i + 7])};
@@ -56,15 +58,35 @@ bool state_from_fullstate(const std::string& msg, MatchState& st, ViewWidth& wid
       // (focus_point d dir) (stamina ...) flags
       p.focus_dist = num(t[k + 2]);
       p.focus_dir = num(t[k + 3]);
-      std::size_t j = k + 5;
-      while (j < n && t[j] != ")") ++j;
-      for (++j; j < n && t[j] != ")"; ++j) {
+      std::size_t j = k + 5;  // "(" "stamina" S E R C ")"
+      p.stamina = num(t[j + 2]);
+      p.effort = num(t[j + 3]);
+      p.recovery = num(t[j + 4]);
+      p.capacity = num(t[j + 5]);
+      for (j += 7; j < n && t[j] != ")"; ++j) {
         if (t[j] == "t") p.tackle_cycles = 1;
         if (t[j] == "k") p.kick_cycles = 1;
+        if (t[j] == "f") p.foul_cycles = 1;
+        if (t[j] == "y") p.card = Card::Yellow;
+        if (t[j] == "r") p.card = Card::Red;
       }
     }
   }
   return true;
+}
+
+/// The receiver's counters from "(count k d t c m tn cv s cf)".
+void counts_from_fullstate(const std::string& msg, CommandCounters& c) {
+  const auto b = msg.find("(count ");
+  std::vector<double> v;
+  const char* p = msg.c_str() + b + 7;
+  for (int i = 0; i < 9; ++i) {
+    char* end = nullptr;
+    v.push_back(std::strtod(p, &end));
+    p = end;
+  }
+  c.kick = int(v[0]); c.dash = int(v[1]); c.turn = int(v[2]); c.catch_ = int(v[3]); c.move = int(v[4]);
+  c.turn_neck = int(v[5]); c.change_view = int(v[6]); c.say = int(v[7]); c.change_focus = int(v[8]);
 }
 
 std::vector<std::string> words(const std::string& item) {
@@ -150,6 +172,85 @@ TEST(SeeReplay, OursMatchesTheRealServerForRecordedStates) {
   EXPECT_GE(same_name_dist_dir * 1000, objects * 998);
   EXPECT_EQ(same_player_fields, player_fields);
   EXPECT_GE(same_changes * 100, changes * 99);
+}
+
+TEST(FullstateReplay, ReprintingARecordedStateGivesTheSameText) {
+  const auto lines = testing::read_transcript("match_sense_body_fullstate_pairs.txt");
+  ASSERT_GE(lines.size(), 100u);
+  GameParams gp;
+  gp.type_count = 18;
+  int compared = 0;
+  for (const auto& l : lines) {
+    if (l.text.rfind("(fullstate", 0) != 0) continue;
+    if (l.text.find("(arm (movable 0) (expires 0) (target 0 0)") == std::string::npos) continue;
+    MatchState st;
+    ViewWidth width = ViewWidth::Normal;
+    ASSERT_TRUE(state_from_fullstate(l.text, st, width));
+    bool pointing = false;
+    for (const auto& p : st.players) pointing = pointing || (p.enabled && p.arm_timer == 0);
+    if (pointing) continue;
+    const int self = player_index(Side::Left, 10);
+    st.players[self].view_width = width;
+    counts_from_fullstate(l.text, st.players[self].counts);
+    // The arm count is not part of fullstate's (count ...); take it from the message.
+    const auto ac = l.text.find("(target 0 0) (count ");
+    st.players[self].counts.point_to = std::atoi(l.text.c_str() + ac + 20);
+    TextBuffer out;
+    write_fullstate(out, st, gp, self);
+    EXPECT_EQ(std::string(out.view()), l.text);
+    ++compared;
+  }
+  EXPECT_GE(compared, 40);
+}
+
+TEST(SenseBodyReplay, SameValuesAsTheRealServer) {
+  const auto lines = testing::read_transcript("match_sense_body_fullstate_pairs.txt");
+  GameParams gp;
+  gp.type_count = 18;
+  int compared = 0, exact = 0;
+  for (std::size_t i = 0; i + 1 < lines.size(); i += 2) {
+    const std::string& sb = lines[i].text;
+    const std::string& fs = lines[i + 1].text;
+    ASSERT_EQ(sb.rfind("(sense_body", 0), 0u);
+    MatchState st;
+    ViewWidth width = ViewWidth::Normal;
+    ASSERT_TRUE(state_from_fullstate(fs, st, width));
+    const int self = player_index(Side::Left, 10);
+    Player& p = st.players[self];
+    p.view_width = width;
+    counts_from_fullstate(fs, p.counts);
+    // What fullstate does not carry is taken from the recorded sense_body itself.
+    p.counts.point_to = std::atoi(sb.c_str() + sb.find(") (count ") + 9);
+    p.tackle_cycles = std::atoi(sb.c_str() + sb.find("(tackle (expires ") + 17);
+    p.counts.tackle = std::atoi(sb.c_str() + sb.find(") (count ", sb.find("(tackle (expires ")) + 9);
+    p.collided_ball = sb.find("(collision (ball)") != std::string::npos;
+    p.collided_player = sb.find("(player)") != std::string::npos;
+    p.foul_cycles = std::atoi(sb.c_str() + sb.find("(charged ") + 9);
+    SensorExtras ex;
+    const auto ft = sb.find("(focus (target ");
+    if (sb.compare(ft + 15, 4, "none") != 0) {
+      ex.attention_side = sb[ft + 15] == 'l' ? Side::Left : Side::Right;
+      ex.attention_unum = std::atoi(sb.c_str() + ft + 17);
+    }
+    ex.attention_count = std::atoi(sb.c_str() + sb.find(") (count ", ft) + 9);
+    TextBuffer out;
+    write_sense_body(out, st, gp, self, ex);
+    const auto a = words(std::string(out.view())), b = words(sb);
+    ASSERT_EQ(a.size(), b.size()) << out.view() << "\n" << sb;
+    bool same = true;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      if (a[k] == b[k]) continue;
+      same = false;
+      // Directions at whole degrees may truncate to the neighbouring integer (protocol.md 6.2).
+      const bool angle = k > 0 && (b[k - 1] == "head_angle" || (k > 1 && b[k - 2] == "speed"));
+      EXPECT_TRUE(angle && std::abs(num(a[k]) - num(b[k])) <= 1.0) << b[k - 1] << ": " << a[k] << " vs " << b[k]
+                                                                    << "\n" << out.view() << "\n" << sb;
+    }
+    ++compared;
+    exact += same ? 1 : 0;
+  }
+  EXPECT_GE(compared, 50);
+  EXPECT_GE(exact * 10, compared * 5);  // most are exact; the rest differ by 1 degree at integers
 }
 
 }  // namespace
