@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <fullback/sim/server/command_parser.h>
+#include <fullback/sim/server/init_parser.h>
 
 #include "fixture_util.h"
 
@@ -169,6 +172,54 @@ TEST(CommandParser, SayRules) {
   EXPECT_TRUE(parse("(say \"\")").illegal);
   EXPECT_TRUE(is_say_char(' '));
   EXPECT_FALSE(is_say_char('"'));
+}
+
+}  // namespace
+}  // namespace fullback::sim::server
+
+namespace fullback::sim::server {
+namespace {
+
+TEST(CommandParser, MutatedDatagramsNeverBreakIt) {
+  // Bad input must give "illegal" or fewer commands, never a crash or an out-of-range count.
+  const auto lines = testing::read_transcript("match_send.txt");
+  std::mt19937 rng(11);
+  ParsedDatagram out;
+  std::size_t illegal = 0, total = 0;
+  for (std::size_t i = 0; i < lines.size(); i += 3) {
+    const std::string& d = lines[i].text;
+    if (d.size() < 2) continue;
+    for (int m = 0; m < 4; ++m) {
+      // Mutate through a byte vector (GCC 12 warns falsely on small std::string edits).
+      std::vector<char> v(d.size() + 1, '\0');
+      std::copy(d.begin(), d.end(), v.begin());
+      v.pop_back();
+      const int kind = static_cast<int>(rng() % 4);
+      const std::size_t pos = rng() % v.size();
+      if (kind == 0) v[pos] = static_cast<char>(rng() % 256);
+      else if (kind == 1) v.resize(pos);
+      else if (kind == 2) v.insert(v.begin() + static_cast<long>(pos), "()\" \0"[rng() % 5]);
+      else v.insert(v.end(), d.begin() + static_cast<long>(std::min(pos, d.size())), d.end());
+      const std::string_view x(v.data(), v.size());
+      parse_player_datagram(x, CommandParserOptions{}, out);
+      ASSERT_LE(out.count, ParsedDatagram::kMaxCommands);
+      illegal += out.illegal ? 1 : 0;
+      ++total;
+      (void)parse_player_init(x);
+      (void)parse_coach_init(x);
+      (void)parse_trainer_init(x);
+    }
+  }
+  EXPECT_GT(total, 2000u);
+  EXPECT_GT(illegal, total / 10);  // mutations do get rejected
+  std::string huge(20000, '(');
+  parse_player_datagram(huge, CommandParserOptions{}, out);
+  EXPECT_TRUE(out.illegal);
+  std::string many;
+  for (int i = 0; i < 100; ++i) many.append("(turn 1)", 8);
+  parse_player_datagram(many, CommandParserOptions{}, out);
+  EXPECT_TRUE(out.illegal);  // more commands than one datagram may carry
+  EXPECT_EQ(out.count, ParsedDatagram::kMaxCommands);
 }
 
 }  // namespace

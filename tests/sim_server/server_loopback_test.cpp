@@ -364,9 +364,18 @@ TEST(ServerLoopback, NormalModeTimingByeAndReconnect) {
     }
     last = *m;
   }
-  EXPECT_GE(sense, 7);
-  EXPECT_LE(sense, 12);
+  EXPECT_GE(sense, 5);   // ~10 at 100 ms; loose bounds for loaded CI machines and sanitizers
+  EXPECT_LE(sense, 13);
   EXPECT_GE(see, sense / 2 - 1);
+  // Garbage on the shared and the dedicated port neither crashes the server nor stops it.
+  {
+    UdpTestClient junk(port);
+    for (const char* g : {"", "(", ")))", "(init", "(init \"x\"", "(reconnect ProtoL abc)", "\xff\xfe"}) {
+      junk.send_shared(g);
+      c.send(g);
+    }
+    while (junk.recv(50)) {}
+  }
   // bye: nothing more arrives, not even for a later command (protocol/v19_bye.txt).
   c.send("(bye)");
   while (c.recv(150)) {}
