@@ -1,6 +1,9 @@
 #include <fullback/sim/server/server.h>
 
 #include <poll.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -69,6 +72,14 @@ std::string json_escape(std::string_view s) {
 }
 
 double rad(double d) { return d * (M_PI / 180.0); }
+
+/// Starts `/bin/sh -c command` in the background (server::team_l_start / team_r_start).
+pid_t start_shell(const std::string& command) {
+  pid_t pid = -1;
+  const char* argv[] = {"/bin/sh", "-c", command.c_str(), nullptr};
+  if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char* const*>(argv), environ) != 0) return -1;
+  return pid;
+}
 
 }  // namespace
 
@@ -159,7 +170,14 @@ struct Server::Impl {
       log_path = path;
       if (!game_log.open(path, gp(), seed_used(), error)) return false;
     }
+    if (!sp().team_l_start.empty()) launch(sp().team_l_start);
     return true;
+  }
+
+  void launch(const std::string& command) {
+    const pid_t pid = start_shell(command);
+    if (pid > 0) started.push_back(pid);
+    else console("cannot start team command: " + command);
   }
 
   Client* new_client(ClientKind kind, const udp::endpoint& peer) {
@@ -252,7 +270,10 @@ struct Server::Impl {
     }
     Client* c = new_client(ClientKind::Player, from);
     if (!c) { reply_shared(player_sock, from, "(error connection_failed)"); return; }
-    if (team_name[t].empty()) team_name[t] = req.team;
+    if (team_name[t].empty()) {
+      team_name[t] = req.team;
+      if (t == 0 && !sp().team_r_start.empty()) launch(sp().team_r_start);  // right team after the left one
+    }
     const int unum = next_unum[t]++;
     c->version = version;
     c->side = side;
@@ -350,7 +371,7 @@ struct Server::Impl {
         p.pos = Vec2{-3.0 * c.unum * side_sign(c.side), -37.0};
         p.vel = Vec2{};
       }
-      result.disconnects.push_back({c.side, c.unum, st().time, std::move(reason)});
+      result.disconnects.push_back({c.side, c.unum, st().time, std::move(reason), st().play_mode != PlayMode::TimeOver});
       console("A player (" + team_name[c.side == Side::Right ? 1 : 0] + " " + std::to_string(c.unum) + ") disconnected.");
     }
   }
@@ -998,6 +1019,7 @@ struct Server::Impl {
     result.time = st().time;
     game_log.close();
     if (!log_path.empty() && cfg.game_log_file.empty() && !sp().game_log_fixed) rename_log();
+    for (pid_t pid : started) waitpid(pid, nullptr, WNOHANG);  // reap those already done
     console("Game Over. Exiting...");
     console("Score: " + std::to_string(result.score_l) + " - " + std::to_string(result.score_r));
   }
@@ -1052,6 +1074,7 @@ struct Server::Impl {
 
   GameLog game_log;
   std::string log_path;
+  std::vector<pid_t> started;
   Side kick_off_side_next = Side::Left;
   bool kicked_off = false;
   int wait_steps = 0;
@@ -1085,7 +1108,8 @@ std::string Server::result_json() const {
     const auto& d = r.disconnects[i];
     j += i ? ", " : "";
     j += "{\"side\": \"" + std::string(1, side_char(d.side)) + "\", \"unum\": " + std::to_string(d.unum) +
-         ", \"time\": " + std::to_string(d.time) + ", \"reason\": \"" + json_escape(d.reason) + "\"}";
+         ", \"time\": " + std::to_string(d.time) + ", \"reason\": \"" + json_escape(d.reason) +
+         "\", \"during_game\": " + (d.during_game ? "true" : "false") + "}";
   }
   j += "]\n}\n";
   return j;

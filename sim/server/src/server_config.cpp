@@ -28,6 +28,8 @@ std::string server_usage() {
          "  server::fullstate_l=true server::fullstate_r=true\n"
          "  server::game_logging=false  no .rcg game log (ULG6 text; game_log_version=5 for ULG5)\n"
          "  player::random_seed=N       reproducible heterogeneous player types\n"
+         "  server::team_l_start=CMD    start the left team with /bin/sh -c CMD (right: team_r_start,\n"
+         "                              started once the left team has connected)\n"
          "Booleans accept true/false/on/off/1/0; -server::x=y and --server::x=y work too.\n"
          "\n"
          "Own options:\n"

@@ -18,6 +18,7 @@ struct Disconnect {
   int unum = 0;
   int time = 0;
   std::string reason;   ///< "bye"
+  bool during_game = true;  ///< false for a bye after time_over
 };
 
 struct MatchResult {
