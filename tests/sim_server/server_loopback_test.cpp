@@ -244,12 +244,29 @@ TEST(ServerLoopback, SynchModeCyclesHearAndResult) {
   Stats a, b, r;
   std::thread ta(play, "(init TeamA (version 19))", std::ref(a), 1000, true);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // An online coach with eye on: see_global every cycle, (think) to answer with (done).
+  int coach_think = 0, coach_see = 0, coach_heard = 0;
+  std::thread tc([&] {
+    UdpTestClient c(rs.server().coach_port());
+    c.send("(init TeamA (version 19))");
+    if (c.recv(3000).value_or("") != "(init l ok)") return;
+    c.send("(eye on)");
+    while (auto m = c.recv(3000)) {
+      if (*m == "(think)") { ++coach_think; c.send("(done)"); }
+      if (m->rfind("(see_global", 0) == 0) ++coach_see;
+      if (m->find("(p \"TeamA\" 1) \"hi\")") != std::string::npos) ++coach_heard;
+    }
+  });
   std::thread tb(play, "(init TeamA (version 19))", std::ref(b), 1000, false);
   std::thread tr(play, "(init TeamB (version 18))", std::ref(r), 15, false);
   ta.join();
   tb.join();
   tr.join();
+  tc.join();
   rs.join();
+  EXPECT_GT(coach_think, 10);
+  EXPECT_GE(coach_see, coach_think);
+  EXPECT_GT(coach_heard, 5);
   EXPECT_TRUE(rs.done());
   const MatchResult& res = rs.server().result();
   EXPECT_EQ(res.end_reason, "max_cycles");
