@@ -835,6 +835,13 @@ struct Server::Impl {
       } else {
         const bool listens = c.kind == ClientKind::Coach || c.ear;
         if (!listens) continue;
+        if (c.kind == ClientKind::Coach) {
+          for (const auto& ts : trainer_says) {  // the trainer's say reaches coaches as a referee message
+            out.clear();
+            out.put("(hear ").put_int(t).put(" referee ").put(ts).put(')');
+            send(c, out);
+          }
+        }
         for (const auto& s : says) {
           const Player& spk = st().players[s.speaker];
           out.clear();
