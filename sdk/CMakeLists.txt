@@ -16,3 +16,17 @@ target_include_directories(fullback_sdk PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(fullback_sdk PRIVATE fullback_warnings)
 target_compile_features(fullback_sdk PUBLIC cxx_std_20)
+
+# Skills (issue #5): physics helpers and body skills over a WorldState.
+target_sources(fullback_sdk PRIVATE
+  src/skills/physics.cpp
+  src/skills/turn_to.cpp
+  src/skills/go_to_point.cpp
+  src/skills/smart_kick.cpp
+  src/skills/hold_ball.cpp
+  src/skills/dribble.cpp
+  src/skills/self_intercept.cpp
+  src/skills/intercept_table.cpp
+  src/skills/tackle.cpp
+  src/skills/goalie_catch.cpp
+)

@@ -1,0 +1,10 @@
+add_executable(skills_test
+  physics_test.cpp
+  go_to_point_test.cpp
+  smart_kick_test.cpp
+  self_intercept_test.cpp
+  intercept_table_test.cpp
+  ball_skills_test.cpp
+)
+target_link_libraries(skills_test PRIVATE fullback_sdk fullback_warnings GTest::gtest_main)
+gtest_discover_tests(skills_test)
