@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "scene.h"
 
 namespace fullback::skills {
@@ -107,6 +109,42 @@ TEST(InterceptTable, UnusableWorldGivesEmptyTable) {
   EXPECT_EQ(t.self_steps(), -1);
   EXPECT_FALSE(t.first_opponent().valid());
   EXPECT_EQ(t.our_steps(), -1);
+}
+
+}  // namespace
+}  // namespace fullback::skills
+
+namespace fullback::skills {
+namespace {
+
+TEST(InterceptTable, EstimatesTrackTheSelfSimulationOnRandomScenes) {
+  // The table's cheap estimate for a player standing where the self stands, against the full
+  // self simulation (which in turn is checked against a brute-force search in
+  // self_intercept_test): equal or one step off in most scenes, never far off.
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int close = 0, total = 0;
+  for (int i = 0; i < 200; ++i) {
+    test::Scene s;
+    const double body = 360.0 * u(rng) - 180.0;
+    s.self({0, 0}, body).ball(Vec2::polar(2.0 + 18.0 * u(rng), 360.0 * u(rng)),
+                              Vec2::polar(2.0 * u(rng), 360.0 * u(rng)));
+    const int idx = s.opponent({0, 0}, body);
+    InterceptTableOptions opt;
+    opt.opponent_reach_per_count = 0.0;
+    InterceptTable t;
+    t.update(s.ws, opt);
+    if (t.self_steps() < 0 || t.player_steps(idx) < 0) {
+      EXPECT_EQ(t.self_steps() < 0, t.player_steps(idx) < 0) << i;
+      continue;
+    }
+    ++total;
+    const int diff = t.player_steps(idx) - t.self_steps();
+    EXPECT_LE(std::abs(diff), 3) << i;
+    if (std::abs(diff) <= 1) ++close;
+  }
+  ASSERT_GT(total, 150);
+  EXPECT_GE(close, total * 9 / 10);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "scene.h"
 
 namespace fullback::skills {
@@ -142,6 +144,46 @@ TEST(SmartKick, NothingWhenBallNotKickable) {
   CommandSet cmd;
   EXPECT_FALSE(smart_kick(s.ws, Vec2{20, 0}, 2.0, cmd).ok);
   EXPECT_FALSE(cmd.has_body());
+}
+
+}  // namespace
+}  // namespace fullback::skills
+
+namespace fullback::skills {
+namespace {
+
+TEST(SmartKick, RandomSituationsExecuteWithoutCollisionAndReachTheTarget) {
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int planned_reach = 0, reached = 0, total = 0;
+  for (int i = 0; i < 300; ++i) {
+    Scene s;
+    const double body = -180.0 + 360.0 * u(rng);
+    const Vec2 rel = Vec2::polar(0.45 + 0.55 * u(rng), 360.0 * u(rng));
+    const Vec2 bvel = Vec2::polar(0.8 * u(rng), 360.0 * u(rng));
+    s.self({0, 0}, body, Vec2::polar(0.3 * u(rng), 360.0 * u(rng))).ball(rel, bvel);
+    if (s.ws.ball.pos.dist(s.ws.self.pos) > s.gp.types[0].kickable_area()) continue;
+    const Vec2 target = Vec2::polar(20.0, 360.0 * u(rng));
+    const double speed = 0.5 + 2.5 * u(rng);
+    const KickPlan first = plan_smart_kick(s.ws, target, speed);
+    ASSERT_TRUE(first.ok) << i;
+    ++total;
+    const KickRun run = run_smart_kick(s, target, speed);
+    ASSERT_TRUE(run.done) << i;
+    EXPECT_FALSE(run.collided) << i;
+    EXPECT_LE(run.kicks, 3) << i;
+    const Vec2 dir = (target - s.ws.ball.pos).normalized();
+    EXPECT_NEAR(run.first_vel.normalized().dot(dir), 1.0, 1e-6) << i;
+    if (first.reaches_speed) {
+      ++planned_reach;
+      EXPECT_NEAR(run.first_vel.length(), speed, 0.05) << i;
+    }
+    if (run.first_vel.length() >= speed - 0.05) ++reached;
+  }
+  ASSERT_GT(total, 250);
+  // Most targets are reachable within three kicks; a plan that promises the speed delivers it.
+  EXPECT_GE(planned_reach, total * 97 / 100);
+  EXPECT_GE(reached, planned_reach);
 }
 
 }  // namespace

@@ -73,6 +73,7 @@ int InterceptTable::estimate(const WorldState& ws, const PlayerInfo& p, bool tea
     const Vec2 drift = inertia_point(p.pos, vel, n, type.player_decay);
     const double dist = drift.dist(ball_n);
     if (dist <= control) return std::min(n + penalty, max_steps_);
+    if (dist - control > reach_[type_id][n]) continue;  // even without turning: too far
     int turns = opt.unknown_body_turns;
     if (body_known) {
       const double diff = angle_diff_deg((ball_n - drift).dir_deg(), p.body);
@@ -113,7 +114,7 @@ void InterceptTable::update(const WorldState& ws, const InterceptTableOptions& o
   self_opt.max_steps = std::min(self_opt.max_steps, max_steps_);
   self_ = predict_self_intercept(ws, self_opt);
 
-  const int count = std::clamp(ws.player_count, 0, kMaxPlayers);
+  const int count = known_players(ws);
   for (int i = 0; i < count; ++i) {
     const PlayerInfo& p = ws.players[i];
     if (p.side == Side::Neutral || p.pos_count > opt.max_pos_count) continue;

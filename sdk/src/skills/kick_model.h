@@ -7,6 +7,7 @@
 #include <fullback/sdk/commands.h>
 #include <fullback/sdk/geom/angle.h>
 #include <fullback/sdk/params.h>
+#include <fullback/sdk/skills/context.h>
 #include <fullback/sdk/skills/physics.h>
 #include <fullback/sdk/world_state.h>
 
@@ -75,7 +76,7 @@ inline std::array<Vec2, kGridSize> safe_ball_grid(const ServerParams& sp, const 
 /// seen recently, with each opponent advanced by one step of its velocity.
 inline double opponent_clearance(const WorldState& ws, Vec2 point, double extra_reach, int max_pos_count = 5) {
   double best = 1e9;
-  for (int i = 0; i < ws.player_count; ++i) {
+  for (int i = 0, n = known_players(ws); i < n; ++i) {
     const PlayerInfo& p = ws.players[i];
     if (p.side == ws.self.side || p.pos_count > max_pos_count) continue;  // unknown side: a threat
     const PlayerType& t = ws.params->type(p.type_id);

@@ -68,6 +68,7 @@ SelfIntercept predict_self_intercept(const WorldState& ws, const SelfInterceptOp
   const int max_steps = std::clamp(opt.max_steps, 0, kMaxInterceptSteps);
   const bool goalie = me.goalie && opt.goalie_catch_area;
   const double catch_dist = reliable_catch_dist(sp, type);
+  const double top_speed = std::max(type.player_speed_max, me.vel.length());
 
   if (me.pos.dist(ws.ball.pos) <= kickable) {
     r.kind = InterceptKind::Kickable;
@@ -95,6 +96,8 @@ SelfIntercept predict_self_intercept(const WorldState& ws, const SelfInterceptOp
     double control = kickable;
     if (goalie && in_our_penalty_area(ball_n)) control = std::max(control, catch_dist);
     control -= opt.control_buffer;
+    // No plan moves the player faster than its top speed: skip hopeless steps cheaply.
+    if (me.pos.dist(ball_n) - control > n * top_speed) continue;
     const Vec2 drift = inertia_point(me.pos, me.vel, n, type.player_decay);
     const double to_ball = (ball_n - drift).dir_deg();
     if (drift.dist(ball_n) <= control) {

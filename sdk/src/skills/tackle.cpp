@@ -9,7 +9,7 @@ namespace {
 
 bool opponent_can_kick(const WorldState& ws) {
   const double bs = ws.params->server.ball_size;
-  for (int i = 0; i < ws.player_count; ++i) {
+  for (int i = 0, n = known_players(ws); i < n; ++i) {
     const PlayerInfo& p = ws.players[i];
     if (p.side == ws.self.side || p.side == Side::Neutral || p.pos_count > 1) continue;
     if (p.pos.dist(ws.ball.pos) <= ws.params->type(p.type_id).kickable_area(bs)) return true;

@@ -1,0 +1,2 @@
+add_executable(skills_bench skills_bench.cpp)
+target_link_libraries(skills_bench PRIVATE fullback_sdk fullback_warnings benchmark::benchmark_main)
