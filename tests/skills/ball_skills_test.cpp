@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "scene.h"
 
 namespace fullback::skills {
@@ -32,6 +34,72 @@ TEST(Dribble, KickAheadThenDashKeepsTheBallInFront) {
   EXPECT_NEAR(b.pos.y - p.pos.y, 0.0, 1e-9);
   EXPECT_NEAR(b.pos.x - p.pos.x, 0.55, 1e-9);  // ahead of the body, kickable again
   EXPECT_NEAR(p.pos.x, 0.6 + 0.84, 1e-9);       // and the player has run two dashes
+}
+
+/// Dribbles for `cycles` in the reference simulator (dashes for Intercept/None results come
+/// from the skill itself); returns the player's final x and whether the ball was ever lost
+/// (not kickable for more than the planned dashes + 1 cycles).
+std::pair<double, bool> run_dribble(Scene& s, Vec2 target, const DribbleOptions& opt, int cycles) {
+  const ServerParams& sp = s.ws.params->server;
+  const PlayerType& t = s.gp.types[0];
+  test::RefPlayer p = test::ref_self(s);
+  test::RefBall b = test::ref_ball(s);
+  int away = 0;
+  bool lost = false;
+  for (int c = 0; c < cycles; ++c) {
+    CommandSet cmd;
+    const DribbleResult r = dribble(s.ws, target, opt, cmd);
+    if (cmd.leg_dash_after_kick) {
+      // Kick then a symmetric two-leg dash in the same step: same as (dash P) for the body.
+      test::RefBall kb = b;
+      test::RefPlayer kp = p;
+      test::ref_step(sp, t, kp, kb, cmd.body);  // ball motion from the kick
+      test::RefBall far{{80, 80}, {}};
+      test::ref_step(sp, t, p, far, Dash{cmd.leg_dash_after_kick->left->power, 0.0});
+      b = kb;
+    } else {
+      EXPECT_FALSE(test::ref_step(sp, t, p, b, cmd.body).collided) << c;
+    }
+    test::sync(s, p, b);
+    away = p.pos.dist(b.pos) <= t.kickable_area() ? 0 : away + 1;
+    lost |= away > opt.dash_steps + 2;
+    (void)r;
+  }
+  return {p.pos.x, lost};
+}
+
+TEST(Dribble, KeepsTheBallOverManyCycles) {
+  Scene s;
+  s.self({0, 0}, 0.0).ball({0.6, 0.0});
+  const auto [x, lost] = run_dribble(s, Vec2{40, 0}, DribbleOptions{}, 30);
+  EXPECT_FALSE(lost);
+  EXPECT_GT(x, 13.0);  // kick, dash, dash: about 0.5 m/cycle with the ball
+  Scene fast;
+  fast.self({0, 0}, 0.0).ball({0.6, 0.0});
+  DribbleOptions opt;
+  opt.dash_with_kick = true;
+  const auto [x_fast, lost_fast] = run_dribble(fast, Vec2{40, 0}, opt, 30);
+  EXPECT_FALSE(lost_fast);
+  EXPECT_GT(x_fast, 25.0);  // dashing in the kick cycle too: close to top speed
+}
+
+TEST(Dribble, LegDashInTheKickCycleGainsGround) {
+  Scene s;
+  s.self({0, 0}, 0.0).ball({0.6, 0.0});
+  DribbleOptions opt;
+  opt.dash_with_kick = true;
+  CommandSet cmd;
+  const DribbleResult with = dribble(s.ws, Vec2{30, 0}, opt, cmd);
+  ASSERT_EQ(with.action, DribbleAction::Kick);
+  ASSERT_TRUE(cmd.leg_dash_after_kick.has_value());
+  EXPECT_DOUBLE_EQ(cmd.leg_dash_after_kick->left->power, 100.0);
+  EXPECT_DOUBLE_EQ(cmd.leg_dash_after_kick->right->power, 100.0);
+  CommandSet plain;
+  const DribbleResult without = dribble(s.ws, Vec2{30, 0}, plain);
+  EXPECT_FALSE(plain.leg_dash_after_kick.has_value());
+  // Same number of dashes after the kick, one more in the kick cycle: met farther ahead.
+  EXPECT_EQ(with.dash_steps, without.dash_steps);
+  EXPECT_GT(with.ball_meet.x, without.ball_meet.x + 0.5);
 }
 
 TEST(Dribble, TurnsWhileTheBallStaysInReach) {

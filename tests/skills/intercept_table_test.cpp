@@ -102,6 +102,22 @@ TEST(InterceptTable, TurnCostCountsForBodyDirection) {
   EXPECT_EQ(t.player_steps(away), t.player_steps(facing) + 1);
 }
 
+TEST(InterceptTable, RefreshRecomputesOncePerCycle) {
+  Scene s;
+  s.self({-10, 0}, 0.0).ball({0, 0});
+  s.ws.time = 17;
+  InterceptTable t;
+  EXPECT_TRUE(t.refresh(s.ws));
+  const int steps = t.self_steps();
+  s.self({-5, 0}, 0.0);
+  EXPECT_FALSE(t.refresh(s.ws));  // same cycle: kept
+  EXPECT_EQ(t.self_steps(), steps);
+  s.ws.time = 18;
+  EXPECT_TRUE(t.refresh(s.ws));
+  EXPECT_LT(t.self_steps(), steps);
+  EXPECT_EQ(t.time(), 18);
+}
+
 TEST(InterceptTable, UnusableWorldGivesEmptyTable) {
   WorldState ws;
   InterceptTable t;

@@ -46,6 +46,7 @@ DribbleResult dribble(const WorldState& ws, Vec2 target, const DribbleOptions& o
   {
     Vec2 pos = me.pos, vel = me.vel;
     self_at[0] = pos;
+    if (opt.dash_with_kick) vel = player_velocity_after_accel(sp, type, vel, accel);
     pos += vel;
     vel *= type.player_decay;
     self_at[1] = pos;
@@ -70,6 +71,10 @@ DribbleResult dribble(const WorldState& ws, Vec2 target, const DribbleOptions& o
     if (!clear) continue;
     if (detail::opponent_clearance(ws, ws.ball.pos + v0, opt.hold.opponent_reach * 0.5) < 0.0) continue;
     cmd.body = m.kick_for(ph0, v0 - ws.ball.vel);
+    if (opt.dash_with_kick) {
+      const LegCommand leg{std::clamp(opt.dash_power, sp.min_dash_power, sp.max_dash_power), 0.0};
+      cmd.leg_dash_after_kick = BipedalDash{leg, leg};
+    }
     res.action = DribbleAction::Kick;
     res.dash_steps = n;
     res.ball_meet = goal;

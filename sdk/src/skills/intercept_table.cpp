@@ -88,8 +88,15 @@ int InterceptTable::estimate(const WorldState& ws, const PlayerInfo& p, bool tea
   return -1;
 }
 
+bool InterceptTable::refresh(const WorldState& ws, const InterceptTableOptions& opt) {
+  if (time_ == ws.time && stoppage_ == ws.stoppage_steps) return false;
+  update(ws, opt);
+  return true;
+}
+
 void InterceptTable::update(const WorldState& ws, const InterceptTableOptions& opt) {
   time_ = ws.time;
+  stoppage_ = ws.stoppage_steps;
   self_ = SelfIntercept{};
   steps_.fill(-1);
   mates_ = {};

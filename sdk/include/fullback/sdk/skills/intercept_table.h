@@ -34,6 +34,9 @@ class FULLBACK_SDK_API InterceptTable {
  public:
   /// Recomputes everything from ws (no-op result with all steps -1 if ws is not usable).
   void update(const WorldState& ws, const InterceptTableOptions& opt = {});
+  /// update() unless this table already holds ws's cycle (time and stoppage step); true if it
+  /// recomputed. Lets several callers in one cycle share one table without a global cache.
+  bool refresh(const WorldState& ws, const InterceptTableOptions& opt = {});
 
   int time() const { return time_; }
   /// Self prediction (steps -1 when unreachable).
@@ -59,6 +62,7 @@ class FULLBACK_SDK_API InterceptTable {
   void fill_reach(const WorldState& ws);
 
   int time_ = -1;
+  int stoppage_ = -1;
   int max_steps_ = 0;
   SelfIntercept self_;
   std::array<int, kMaxPlayers> steps_{};
