@@ -138,6 +138,28 @@ TEST(SmartKick, KeepsIntermediateBallAwayFromOpponent) {
   EXPECT_GE(next.dist(Vec2{0.3, 1.8}), s.gp.types[0].kickable_area() + 0.6);
 }
 
+TEST(SmartKick, SpeedZeroStopsTheBall) {
+  Scene s;
+  s.self({0, 0}, 0.0).ball({0.5, 0.4}, {0.6, -0.2});
+  const KickRun run = run_smart_kick(s, Vec2{10, 0}, 0.0);
+  ASSERT_TRUE(run.done);
+  EXPECT_EQ(run.kicks, 1);
+  EXPECT_NEAR(run.first_vel.length(), 0.0, 1e-9);
+  EXPECT_FALSE(run.collided);
+}
+
+TEST(SmartKick, PassSpeedForArrivalSpeed) {
+  // First speed for a 15 m pass arriving at 1.0 m/step, kicked and rolled step by step.
+  const double decay = ServerParams{}.ball_decay;
+  const double v1 = first_speed_for_end_speed(15.0, 1.0, decay);
+  EXPECT_NEAR(v1, 1.9, 1e-12);
+  double x = 0, v = v1;
+  while (x + v < 15.0) { x += v; v *= decay; }
+  // Between two steps: the speed when passing 15 m lies in [v * decay, v].
+  EXPECT_LE(v * decay, 1.0 + 1e-9);
+  EXPECT_GE(v, 1.0 - 1e-9);
+}
+
 TEST(SmartKick, NothingWhenBallNotKickable) {
   Scene s;
   s.self({0, 0}, 0.0).ball({2.0, 0.0});

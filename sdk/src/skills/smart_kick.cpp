@@ -24,6 +24,13 @@ struct FinalKick {
 
 FinalKick final_kick(const KickModel& m, const KickPhase& ph, Vec2 target, double speed) {
   FinalKick f;
+  if (speed <= 1e-9) {  // stop the ball
+    const double a = m.max_accel(ph);
+    if (a <= 0.0 || ph.ball_vel.length() > a || m.collides(ph, Vec2{})) return f;
+    f.ok = true;
+    f.slack = (a - ph.ball_vel.length()) / a;
+    return f;
+  }
   const Vec2 to = target - ph.ball_pos;
   if (to.length2() < 1e-12) return f;
   const Vec2 u = to.normalized();

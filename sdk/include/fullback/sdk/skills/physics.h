@@ -52,6 +52,13 @@ inline double first_speed_for_distance(double dist, int n, double decay) {
   return s > 0.0 ? dist / s : 0.0;
 }
 
+/// First speed such that the ball still moves at end_speed when it has covered dist: a ball
+/// loses (1 − decay) of each metre it rolls, v_end = v_first − dist·(1 − decay) (exact when the
+/// distance is a whole number of steps; the speed when passing dist otherwise).
+inline double first_speed_for_end_speed(double dist, double end_speed, double decay) {
+  return end_speed + dist * (1.0 - decay);
+}
+
 /// Clips v to max_len (keeps direction).
 inline Vec2 clip_length(Vec2 v, double max_len) {
   const double l2 = v.length2();

@@ -27,7 +27,8 @@ struct KickPlan {
   double min_slack = 0;      ///< smallest unused share of a kick's reach over the plan (robustness)
 };
 
-/// Plans without writing a command.
+/// Plans without writing a command. first_speed 0 stops the ball (at the position it reaches in
+/// the next step).
 FULLBACK_SDK_API KickPlan plan_smart_kick(const WorldState& ws, Vec2 target, double first_speed,
                                           const SmartKickOptions& opt = {});
 /// Plans and writes this cycle's Kick into cmd when ok.
