@@ -68,4 +68,5 @@ target_sources(fullback_sdk PRIVATE
   src/skills/intercept_table.cpp
   src/skills/tackle.cpp
   src/skills/goalie_catch.cpp
+  src/skills/actions_bridge.cpp
 )

@@ -6,6 +6,7 @@ add_executable(skills_test
   intercept_table_test.cpp
   ball_skills_test.cpp
   recorded_physics_test.cpp
+  actions_bridge_test.cpp
 )
 target_compile_definitions(skills_test PRIVATE FULLBACK_SKILLS_DATA="${FULLBACK_TEST_DATA_DIR}/skills")
 target_link_libraries(skills_test PRIVATE fullback_sdk fullback_warnings GTest::gtest_main)

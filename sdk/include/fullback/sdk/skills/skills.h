@@ -1,5 +1,6 @@
 #pragma once
 // All skills in one include.
+#include <fullback/sdk/skills/actions_bridge.h>
 #include <fullback/sdk/skills/context.h>
 #include <fullback/sdk/skills/dribble.h>
 #include <fullback/sdk/skills/go_to_point.h>
