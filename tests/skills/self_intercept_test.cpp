@@ -99,6 +99,21 @@ TEST(SelfIntercept, StationaryBallAheadIsDashTime) {
   EXPECT_EQ(r.steps, n);
 }
 
+TEST(SelfIntercept, TackleFreezeDelaysThePlan) {
+  Scene s;
+  s.self({0, 0}, 0.0).ball({5, 0});
+  EXPECT_EQ(predict_self_intercept(s.ws).steps, 5);  // 0.6 + 0.84 + 0.936 + 0.974 + 0.99 >= 4.015
+  s.ws.self.tackle_expires = 5;
+  const SelfIntercept r = predict_self_intercept(s.ws);
+  EXPECT_EQ(r.steps, 10);
+  CommandSet cmd;
+  intercept(s.ws, cmd);
+  EXPECT_FALSE(cmd.has_body());  // the server ignores commands while frozen
+  // Drifting towards the ball while frozen shortens the plan.
+  s.self({0, 0}, 0.0, {0.5, 0.0});
+  EXPECT_LT(predict_self_intercept(s.ws).steps, 10);
+}
+
 TEST(SelfIntercept, UnreachableBallReportsNone) {
   Scene s;
   s.self({0, 0}, 0.0).ball({5, 0}, {3.0, 0.0});

@@ -16,6 +16,7 @@ struct Sim {
   const PlayerType& type;
   const SelfInfo& me;
   double max_power;
+  int frozen;  ///< steps at the start in which commands are ignored (tackle / foul freeze)
 
   /// Runs `turns` turns towards body_target, then dashes at full power in dash_dir until step n;
   /// true if the ball at ball_n is then within control (or would be passed, so less power
@@ -24,6 +25,11 @@ struct Sim {
            Vec2& end) const {
     Vec2 pos = me.pos, vel = me.vel;
     double body = me.body;
+    if (frozen + turns >= n) return false;  // no step left to dash
+    for (int i = 0; i < frozen; ++i) {
+      pos += vel;
+      vel *= type.player_decay;
+    }
     for (int i = 0; i < turns; ++i) {
       const double lim = max_turn_angle(sp, type, vel.length());
       body = normalize_deg(body + std::clamp(normalize_deg(body_target - body), -lim, lim));
@@ -34,7 +40,7 @@ struct Sim {
     const double dir = round_dash_dir(sp, dash_dir);
     const Vec2 accel = dash_accel(sp, type, body, max_power, dir, me.effort);
     Vec2 ipos = pos, ivel = vel;  // the same steps without dashing
-    for (int i = turns; i < n; ++i) {
+    for (int i = frozen + turns; i < n; ++i) {
       vel = player_velocity_after_accel(sp, type, vel, accel);
       pos += vel;
       vel *= type.player_decay;
@@ -62,7 +68,8 @@ SelfIntercept predict_self_intercept(const WorldState& ws, const SelfInterceptOp
   const ServerParams& sp = server_params(ws);
   const PlayerType& type = self_type(ws);
   const SelfInfo& me = ws.self;
-  const Sim sim{sp, type, me, std::clamp(opt.max_dash_power, 0.0, sp.max_dash_power)};
+  const int frozen = std::max({0, me.tackle_expires, me.foul_charged});
+  const Sim sim{sp, type, me, std::clamp(opt.max_dash_power, 0.0, sp.max_dash_power), frozen};
   const double kickable = type.kickable_area(sp.ball_size);
   const Vec2 ball_vel = ws.ball.vel_count < kNeverSeen ? ws.ball.vel : Vec2{};
   const int max_steps = std::clamp(opt.max_steps, 0, kMaxInterceptSteps);
@@ -118,13 +125,13 @@ SelfIntercept predict_self_intercept(const WorldState& ws, const SelfInterceptOp
       }
     }
     // Turn towards where the player will be when the dashing starts.
-    const double speed = me.vel.length();
+    const double speed = me.vel.length() * decay_pow(type.player_decay, frozen);
     int turns = turn_steps_needed(sp, type, normalize_deg(to_ball - me.body), speed);
-    if (turns < n) {
-      const Vec2 start = inertia_point(me.pos, me.vel, turns, type.player_decay);
+    if (frozen + turns < n) {
+      const Vec2 start = inertia_point(me.pos, me.vel, frozen + turns, type.player_decay);
       const double face = (ball_n - start).dir_deg();
       turns = turn_steps_needed(sp, type, normalize_deg(face - me.body), speed);
-      if (turns < n && sim.run(n, turns, face, 0.0, ball_n, control, power, end)) {
+      if (frozen + turns < n && sim.run(n, turns, face, 0.0, ball_n, control, power, end)) {
         found(InterceptKind::TurnDash, n, turns, face, 0.0, power, ball_n, end);
         return r;
       }
@@ -132,7 +139,7 @@ SelfIntercept predict_self_intercept(const WorldState& ws, const SelfInterceptOp
     if (n <= opt.back_dash_max_steps) {
       const double back = normalize_deg(to_ball + 180.0);
       const int bturns = turn_steps_needed(sp, type, normalize_deg(back - me.body), speed);
-      if (bturns < n && sim.run(n, bturns, back, 180.0, ball_n, control, power, end)) {
+      if (frozen + bturns < n && sim.run(n, bturns, back, 180.0, ball_n, control, power, end)) {
         found(InterceptKind::BackDash, n, bturns, back, 180.0, power, ball_n, end);
         return r;
       }
@@ -143,6 +150,7 @@ SelfIntercept predict_self_intercept(const WorldState& ws, const SelfInterceptOp
 
 SelfIntercept intercept(const WorldState& ws, const SelfInterceptOptions& opt, CommandSet& cmd) {
   const SelfIntercept r = predict_self_intercept(ws, opt);
+  if (ws.self.tackle_expires > 0 || ws.self.foul_charged > 0) return r;  // commands are ignored
   switch (r.kind) {
     case InterceptKind::None:
     case InterceptKind::Kickable:
