@@ -118,6 +118,30 @@ TEST(InterceptTable, RefreshRecomputesOncePerCycle) {
   EXPECT_EQ(t.time(), 18);
 }
 
+TEST(InterceptTable, TacklingPlayersAndGoalies) {
+  Scene s;
+  s.self({-30, 0}, 0.0).ball({0, 0});
+  const int a = s.opponent({4, 0}, 180.0);
+  const int b = s.opponent({0, 4}, -90.0);
+  InterceptTable t;
+  t.update(s.ws);
+  EXPECT_EQ(t.player_steps(a), t.player_steps(b));
+  s.ws.players[a].tackling = true;  // frozen for a while
+  t.update(s.ws);
+  EXPECT_EQ(t.player_steps(a), t.player_steps(b) + InterceptTableOptions{}.tackle_penalty);
+  EXPECT_EQ(t.first_opponent().index, b);
+
+  // Their goalie in their penalty area reaches a ball passing 1.25 m away by catching it.
+  Scene g;
+  g.self({-30, 0}, 0.0).ball({46, 1.25});
+  const int keeper = g.opponent({46, 0}, 90.0);
+  t.update(g.ws);
+  EXPECT_GT(t.player_steps(keeper), 0);
+  g.ws.players[keeper].goalie = true;
+  t.update(g.ws);
+  EXPECT_EQ(t.player_steps(keeper), 0);
+}
+
 TEST(InterceptTable, UnusableWorldGivesEmptyTable) {
   WorldState ws;
   InterceptTable t;
