@@ -138,14 +138,14 @@ TEST_P(SelfInterceptRolling, MatchesBruteForceAndExecutes) {
   ASSERT_TRUE(r.reachable());
   const int brute = brute_force_steps(s, 40, s.gp.types[0].kickable_area() - 0.1);
   ASSERT_GT(brute, 0);
-  // The skill never promises less than the exhaustive search, and finds the same step or at
-  // most one later (it tries fewer plan shapes).
-  EXPECT_GE(r.steps, brute);
-  EXPECT_LE(r.steps, brute + 1);
-  // Executing the plan cycle by cycle gets the ball at the predicted step (+1 for rounding).
+  // The prediction equals the exhaustive search over plan shapes.
+  EXPECT_EQ(r.steps, brute);
+  // Executing the plan cycle by cycle gets the ball: in the full kickable area (the prediction
+  // keeps a 0.1 m buffer) at the predicted step or one earlier.
   const int done = executed_steps(s, 45);
   ASSERT_GE(done, 0);
-  EXPECT_LE(done, r.steps + 1);
+  EXPECT_LE(done, r.steps);
+  EXPECT_GE(done, r.steps - 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -156,7 +156,10 @@ INSTANTIATE_TEST_SUITE_P(
                       RollCase{{0, 0}, 45.0, {12, 0}, {-0.8, 0.2}},    // coming towards
                       RollCase{{0, 0}, -120.0, {8, 8}, {0.6, 0.6}},    // running away
                       RollCase{{0, 0}, 0.0, {1.5, 1.5}, {0.3, 0.0}},   // close, to the side
-                      RollCase{{0, 0}, 0.0, {-1.6, 0.4}, {0.0, 0.0}}));// close, behind
+                      RollCase{{0, 0}, 0.0, {-1.6, 0.4}, {0.0, 0.0}},  // close, behind
+                      RollCase{{0, 0}, 0.0, {-1.5, 0.0}, {-0.3, 0.0}}, // slowly away behind
+                      RollCase{{0, 0}, 150.0, {20, -15}, {-1.2, 1.5}}, // long diagonal cross
+                      RollCase{{0, 0}, -30.0, {2.5, -0.5}, {0.9, 0.9}}));// fast, near
 
 TEST(SelfIntercept, GoalieUsesCatchDistanceInPenaltyArea) {
   Scene s;

@@ -18,9 +18,9 @@ struct Sim {
   double max_power;
   int frozen;  ///< steps at the start in which commands are ignored (tackle / foul freeze)
 
-  /// Runs `turns` turns towards body_target, then dashes at full power in dash_dir until step n;
-  /// true if the ball at ball_n is then within control (or would be passed, so less power
-  /// reaches it). power: the plan's first dash power; end: own position at n.
+  /// Drifts through the freeze, runs `turns` turns towards body_target, then dashes in dash_dir
+  /// until step n; true if some constant dash power puts the ball at ball_n within control.
+  /// power: that power (the one closest to the ball); end: own position at n.
   bool run(int n, int turns, double body_target, double dash_dir, Vec2 ball_n, double control, double& power,
            Vec2& end) const {
     Vec2 pos = me.pos, vel = me.vel;
