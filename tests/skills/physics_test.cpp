@@ -89,6 +89,9 @@ TEST(Physics, BallTravelAgreesWithStepByStepRoll) {
   EXPECT_EQ(ball_steps_to_travel(1.0, 0.0, decay), 0);
   EXPECT_EQ(ball_steps_to_travel(1.0, 1.0 / (1.0 - decay) + 0.1, decay), -1);  // stops before
   EXPECT_EQ(ball_steps_to_travel(0.0, 1.0, decay), -1);
+  EXPECT_EQ(ball_steps_to_travel(std::nan(""), 1.0, decay), -1);  // bad input: "never", no UB
+  EXPECT_EQ(ball_steps_to_travel(1.0, std::nan(""), decay), -1);
+  EXPECT_EQ(ball_steps_to_travel(1.0, 0.5, 0.0), 1);
   const Vec2 p = inertia_point(Vec2{1, 1}, Vec2{1, 0}, 2, decay);
   EXPECT_NEAR(p.x, 1 + 1 + decay, 1e-12);
 }

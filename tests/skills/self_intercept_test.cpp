@@ -99,6 +99,19 @@ TEST(SelfIntercept, StationaryBallAheadIsDashTime) {
   EXPECT_EQ(r.steps, n);
 }
 
+TEST(SelfIntercept, ReportsStaminaOfThePlan) {
+  Scene s;
+  s.self({0, 0}, 0.0).ball({10, 0});
+  SelfIntercept r = predict_self_intercept(s.ws);
+  ASSERT_EQ(r.kind, InterceptKind::Dash);
+  // Dashes at full power from 8000: -100 +45 per dash (capped at stamina_max).
+  EXPECT_NEAR(r.stamina_left, 8000.0 - 55.0 * r.dash_steps, 1e-9);
+  EXPECT_FALSE(r.exhausts);
+  s.ws.self.stamina = 2600.0;
+  r = predict_self_intercept(s.ws);
+  EXPECT_TRUE(r.exhausts);
+}
+
 TEST(SelfIntercept, TackleFreezeDelaysThePlan) {
   Scene s;
   s.self({0, 0}, 0.0).ball({5, 0});

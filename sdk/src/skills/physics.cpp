@@ -8,21 +8,24 @@
 namespace fullback::skills {
 
 int ball_steps_to_travel(double first_speed, double dist, double decay) {
+  if (!(std::isfinite(first_speed) && std::isfinite(dist) && std::isfinite(decay))) return -1;
   if (dist <= 0.0) return 0;
-  if (first_speed <= 0.0) return -1;
-  int n;
+  if (first_speed <= 0.0 || decay <= 0.0) return first_speed >= dist ? 1 : -1;
+  constexpr double kMaxSteps = 1e6;  // beyond this the answer is "never" for any use
+  double steps;
   if (decay >= 1.0) {
-    n = static_cast<int>(std::ceil(dist / first_speed));
+    steps = std::ceil(dist / first_speed);
   } else {
     const double ratio = 1.0 - dist * (1.0 - decay) / first_speed;
     if (ratio <= 0.0) return -1;
-    n = static_cast<int>(std::ceil(std::log(ratio) / std::log(decay)));
+    steps = std::ceil(std::log(ratio) / std::log(decay));
   }
-  // Guard the logarithm's rounding at exact boundaries.
-  n = std::max(n, 1);
-  while (n > 1 && ball_travel_distance(first_speed, n - 1, decay) >= dist) --n;
-  while (ball_travel_distance(first_speed, n, decay) < dist) ++n;
-  return n;
+  if (!(steps < kMaxSteps)) return -1;
+  int n = std::max(static_cast<int>(steps), 1);
+  // Correct the logarithm's rounding at exact boundaries (a step either way at most).
+  if (n > 1 && ball_travel_distance(first_speed, n - 1, decay) >= dist) --n;
+  if (ball_travel_distance(first_speed, n, decay) < dist) ++n;
+  return ball_travel_distance(first_speed, n, decay) >= dist ? n : -1;
 }
 
 double kick_power_rate(const ServerParams& sp, const PlayerType& type, double ball_dist, double dir_diff_deg) {

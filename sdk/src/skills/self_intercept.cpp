@@ -96,6 +96,16 @@ SelfIntercept predict_self_intercept(const WorldState& ws, const SelfInterceptOp
     r.dash_power = power;
     r.ball_pos = ball;
     r.self_pos = end;
+    // Stamina: each dash costs its power, each step recovers up to recovery * stamina_inc_max.
+    double stamina = me.stamina;
+    const double inc = me.recovery * type.stamina_inc_max;
+    const double threshold = std::max(sp.recover_dec_thr, sp.effort_dec_thr) * sp.stamina_max;
+    for (int i = 0; i < n; ++i) {
+      if (i >= n - r.dash_steps) stamina = std::max(0.0, stamina - dash_stamina_cost(power));
+      r.exhausts |= stamina <= threshold;
+      stamina = std::min(sp.stamina_max, stamina + inc);
+    }
+    r.stamina_left = stamina;
   };
 
   for (int n = 1; n <= max_steps; ++n) {

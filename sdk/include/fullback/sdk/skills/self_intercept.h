@@ -42,6 +42,8 @@ struct SelfIntercept {
   double dash_power = 0;    ///< power of this cycle's dash (dash plans without turns)
   Vec2 ball_pos;            ///< ball position at `steps`
   Vec2 self_pos;            ///< predicted own position at `steps`
+  double stamina_left = 0;  ///< estimated stamina at `steps` (dash costs minus recovery)
+  bool exhausts = false;    ///< the plan takes stamina below the effort/recovery decay threshold
   bool reachable() const { return kind != InterceptKind::None; }
 };
 
