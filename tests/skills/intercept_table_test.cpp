@@ -64,6 +64,8 @@ TEST(InterceptTable, RollingBallFavoursThePlayerAhead) {
   const Vec2 expect = inertia_point(Vec2{0, 0}, Vec2{2.0, 0.0}, n, s.ws.params->server.ball_decay);
   EXPECT_NEAR(t.ball_pos_at(n).x, expect.x, 1e-9);
   EXPECT_LE(t.ball_pos_at(n).dist(Vec2{15, 3}), 1.085 + n * 1.05);
+  EXPECT_EQ(t.first_teammate().index, ahead);
+  EXPECT_NEAR(t.first_teammate().ball_pos.x, expect.x, 1e-9);
 }
 
 TEST(InterceptTable, StaleAndUnknownPlayersAreHandled) {

@@ -10,13 +10,13 @@
 namespace fullback::skills {
 namespace {
 
-void insert_fastest(std::array<InterceptEntry, 2>& best, int index, int steps) {
+void insert_fastest(std::array<InterceptEntry, 2>& best, int index, int steps, Vec2 ball) {
   if (steps < 0) return;
   if (!best[0].valid() || steps < best[0].steps) {
     best[1] = best[0];
-    best[0] = {index, steps};
+    best[0] = {index, steps, ball};
   } else if (!best[1].valid() || steps < best[1].steps) {
-    best[1] = {index, steps};
+    best[1] = {index, steps, ball};
   }
 }
 
@@ -127,7 +127,7 @@ void InterceptTable::update(const WorldState& ws, const InterceptTableOptions& o
     if (p.side == Side::Neutral || p.pos_count > opt.max_pos_count) continue;
     const bool mate = p.side == ws.self.side;
     steps_[i] = estimate(ws, p, mate, opt);
-    insert_fastest(mate ? mates_ : opps_, i, steps_[i]);
+    if (steps_[i] >= 0) insert_fastest(mate ? mates_ : opps_, i, steps_[i], ball_[steps_[i]]);
   }
 }
 

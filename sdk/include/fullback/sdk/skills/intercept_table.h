@@ -27,6 +27,7 @@ struct InterceptTableOptions {
 struct InterceptEntry {
   int index = -1;
   int steps = -1;   ///< -1: no such player / unreachable
+  Vec2 ball_pos;    ///< ball position at `steps`
   bool valid() const { return steps >= 0; }
 };
 
