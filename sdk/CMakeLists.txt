@@ -56,3 +56,18 @@ install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/FullbackConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/FullbackPluginHelpers.cmake
   DESTINATION ${FULLBACK_CMAKE_INSTALL_DIR})
+
+# Skills (issue #5): physics helpers and body skills over a WorldState.
+target_sources(fullback_sdk PRIVATE
+  src/skills/physics.cpp
+  src/skills/turn_to.cpp
+  src/skills/go_to_point.cpp
+  src/skills/smart_kick.cpp
+  src/skills/hold_ball.cpp
+  src/skills/dribble.cpp
+  src/skills/self_intercept.cpp
+  src/skills/intercept_table.cpp
+  src/skills/tackle.cpp
+  src/skills/goalie_catch.cpp
+  src/skills/actions_bridge.cpp
+)
