@@ -1,0 +1,37 @@
+#include <fullback/kick_chain/evaluator.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <fullback/kick_chain/generators.h>
+
+namespace fullback::kick_chain {
+
+double evaluate(const Scene& sc, const ChainConfig& cfg, const PredictState& s, const ChainPath& path) {
+  const EvalWeights& w = cfg.eval;
+  double risk = 0.0;
+  for (int i = 0; i < path.length; ++i) risk += 1.0 - path.actions[static_cast<std::size_t>(i)]->success;
+  const ChainAction* last = path.last();
+  if (last && last->kind == ActionKind::Shoot) {
+    // The shot's own failure is priced by its success; earlier actions' by the risk weight.
+    return w.shoot * last->success - w.risk * (risk - (1.0 - last->success)) - w.time * s.time;
+  }
+  const Vec2 ball = s.ball;
+  if (ball.x <= -52.5 + 1.0 && std::fabs(ball.y) < sc.goal_half_width + 1.0) return w.own_goal;
+  if (std::fabs(ball.x) > 52.5 || std::fabs(ball.y) > 34.0) return w.out_of_pitch;
+  const Vec2 goal{52.5, 0.0};
+  const double goal_dist = ball.dist(goal);
+  double v = w.ball_x * ball.x + w.goal_dist * std::max(0.0, w.goal_dist_ref - goal_dist);
+  if (goal_dist < w.shoot_possible_dist && w.shoot_possible != 0.0)
+    v += w.shoot_possible * best_shot(sc, cfg, s, path.length == 0).success;
+  if (w.pressure != 0.0) {
+    const double r = w.pressure_radius;
+    for (int i = 0; i < sc.opp_count; ++i) {
+      const double d = s.opps[static_cast<std::size_t>(i)].dist(ball);
+      if (d < r) v -= w.pressure * (1.0 - d / r);
+    }
+  }
+  return v - w.risk * risk - w.time * s.time;
+}
+
+}  // namespace fullback::kick_chain

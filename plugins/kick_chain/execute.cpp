@@ -1,0 +1,101 @@
+#include <fullback/kick_chain/execute.h>
+
+#include <algorithm>
+#include <cmath>
+#include <variant>
+
+#include <fullback/sdk/geom/segment.h>
+#include <fullback/sdk/skills/actions_bridge.h>
+#include <fullback/sdk/skills/dribble.h>
+#include <fullback/sdk/skills/hold_ball.h>
+#include <fullback/sdk/skills/physics.h>
+#include <fullback/sdk/skills/smart_kick.h>
+
+namespace fullback::kick_chain {
+namespace {
+
+using Cat = KickDecision::Category;
+
+KickDecision label(Cat c, int unum, const char* desc, Vec2 target, double dir, double speed) {
+  KickDecision d;
+  d.category = c;
+  d.target_unum = unum;
+  d.description = desc;  // short literals: stays in the small-string buffer
+  d.target = target;
+  d.first_kick_dir = dir;
+  d.first_kick_speed = speed;
+  return d;
+}
+
+// Ball velocity right after a kick command (noise-free), for dribble/hold labels.
+Vec2 kick_effect(const WorldState& ws, const Kick& k) {
+  const ServerParams& sp = ws.params->server;
+  const PlayerType& type = ws.params->type(ws.self.type_id);
+  const double rate = skills::kick_power_rate(sp, type, skills::to_body_frame(ws.ball.pos, ws.self.pos, ws.self.body));
+  const Vec2 accel = Vec2::polar(k.power * rate, ws.self.body + k.dir);
+  const Vec2 vel = ws.ball.vel_count < kNeverSeen ? ws.ball.vel : Vec2{};
+  return skills::ball_velocity_after_kick(sp, vel, accel);
+}
+
+// Away from the nearest opponents, forward, as hard as one kick goes.
+KickDecision clear_ball(const WorldView& w, Actions& act) {
+  const Vec2 ball = w.ball().pos;
+  double best_score = -1e9;
+  Vec2 best{52.5, ball.y};
+  for (int k = -4; k <= 4; ++k) {
+    const Vec2 t = ball + Vec2::polar(25.0, k * 20.0);
+    if (std::fabs(t.y) > 32.0) continue;
+    double nearest = 1e9;
+    for (const PlayerInfo& o : w.opponents()) {
+      const Segment2 seg{ball, t};
+      nearest = std::min(nearest, seg.dist(o.pos));
+    }
+    const double score = std::min(nearest, 10.0) + 0.05 * t.x;
+    if (score > best_score) { best_score = score; best = t; }
+  }
+  CommandSet tmp;
+  skills::SmartKickOptions opt;
+  opt.max_kicks = 1;
+  skills::smart_kick(w.state(), best, w.server_params().ball_speed_max, opt, tmp);
+  skills::forward_body(tmp, act);
+  return label(Cat::Clear, 0, "clear", best, (best - ball).dir_deg(), w.server_params().ball_speed_max);
+}
+
+KickDecision hold(const WorldView& w, Actions& act) {
+  CommandSet tmp;
+  const skills::HoldPlan plan = skills::hold_ball(w.state(), tmp);
+  if (!plan.ok) return clear_ball(w, act);
+  skills::forward_body(tmp, act);
+  const double decay = w.server_params().ball_decay;
+  const Vec2 first = plan.ball_vel_next / (decay > 0 ? decay : 1.0);
+  return label(Cat::Hold, 0, "hold", w.ball().pos, first.dir_deg(), first.length());
+}
+
+}  // namespace
+
+KickDecision execute(const Scene& sc, const ChainAction* a, const WorldView& w, Actions& act) {
+  const WorldState& ws = w.state();
+  if (a == nullptr || a->kind == ActionKind::Hold) return hold(w, act);
+  if (a->kind == ActionKind::Dribble) {
+    CommandSet tmp;
+    const skills::DribbleResult r = skills::dribble(ws, a->target, tmp);
+    if (r.action == skills::DribbleAction::None || !tmp.has_body()) return hold(w, act);
+    skills::forward_body(tmp, act);
+    double dir = a->first_dir, speed = 0.0;
+    if (const Kick* k = std::get_if<Kick>(&tmp.body)) {
+      const Vec2 v = kick_effect(ws, *k);
+      dir = v.dir_deg();
+      speed = v.length();
+    }
+    return label(Cat::Dribble, 0, "dribble", a->target, dir, speed);
+  }
+  CommandSet tmp;
+  const skills::KickPlan plan = skills::smart_kick(ws, a->target, a->first_speed, tmp);
+  if (!plan.ok) return hold(w, act);
+  skills::forward_body(tmp, act);
+  const bool shoot = a->kind == ActionKind::Shoot;
+  const int unum = shoot ? 0 : sc.mate_unum[static_cast<std::size_t>(a->to)];
+  return label(shoot ? Cat::Shoot : Cat::Pass, unum, action_kind_name(a->kind), a->target, a->first_dir, a->first_speed);
+}
+
+}  // namespace fullback::kick_chain
