@@ -1,0 +1,135 @@
+// The search: budgets, depth, parent pointers, best node anywhere in the tree, a pure evaluator.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "chain_test_util.h"
+
+namespace {
+
+using namespace fullback;
+using namespace fullback::kick_chain;
+using testkit::Scenario;
+
+// A busy midfield scene: many teammates and opponents, so there is always more to expand.
+Scenario busy_scene() {
+  Scenario s = Scenario{}.self(8, {0, 0}, 0.0).ball({0.6, 0});
+  const Vec2 mates[] = {{-20, -15}, {-20, 15}, {-5, -20}, {-5, 20}, {10, -10}, {10, 10}, {20, -20}, {20, 20}, {25, 0}, {-30, 0}};
+  for (int i = 0; i < 10; ++i) s.teammate(i + 2 == 8 ? 1 : i + 2, mates[i]);
+  const Vec2 opps[] = {{5, -5}, {5, 5}, {15, 0}, {15, -15}, {15, 15}, {28, -8}, {28, 8}, {28, 0}, {-5, 0}, {35, -20}};
+  for (int i = 0; i < 10; ++i) s.opponent(i + 2, opps[i]);
+  s.opponent(1, {50, 0}, true);
+  return s;
+}
+
+TEST(ChainSearch, NodeBudgetIsRespected) {
+  for (int budget : {1, 10, 50, 500}) {
+    ChainPlanner planner(chain_test::config("max_nodes = " + std::to_string(budget) + "\ntime_budget_ms = 80.0"));
+    ASSERT_TRUE(planner.plan(busy_scene().view()));
+    const SearchStats& st = planner.search().stats();
+    EXPECT_LE(st.nodes_evaluated, budget);
+    EXPECT_EQ(st.nodes_evaluated, budget) << "the busy scene has more than " << budget << " candidates";
+    EXPECT_TRUE(st.node_limit_hit);
+    EXPECT_FALSE(st.time_limit_hit);
+  }
+}
+
+TEST(ChainSearch, TimeBudgetStopsTheSearch) {
+  // A budget far below what 20000 nodes take: the clock, not the count, ends the search.
+  ChainPlanner planner(chain_test::config("max_nodes = 20000\ntime_budget_ms = 0.05\nmax_depth = 6"));
+  ASSERT_TRUE(planner.plan(busy_scene().view()));
+  const SearchStats& st = planner.search().stats();
+  EXPECT_TRUE(st.time_limit_hit);
+  EXPECT_FALSE(st.node_limit_hit);
+  EXPECT_LT(st.nodes_evaluated, 20000);
+}
+
+TEST(ChainSearch, ChainsReachDepthTwoAndMore) {
+  ChainPlanner planner(chain_test::config());
+  ASSERT_TRUE(planner.plan(busy_scene().view()));
+  EXPECT_GE(planner.search().stats().max_depth_reached, 2);
+  ChainPlanner one(chain_test::config("max_depth = 1"));
+  ASSERT_TRUE(one.plan(busy_scene().view()));
+  EXPECT_EQ(one.search().stats().max_depth_reached, 1);
+  EXPECT_EQ(one.search().stats().expansions, 1);
+}
+
+TEST(ChainSearch, BestIsTheBestValuedNodeOfTheTreeAndParentsLeadToTheRoot) {
+  ChainPlanner planner(chain_test::config());
+  ASSERT_TRUE(planner.plan(busy_scene().view()));
+  const ChainSearch& s = planner.search();
+  double best = s.node(0).value;
+  for (int i = 1; i < s.node_count(); ++i) {
+    best = std::max(best, s.node(i).value);
+    const ChainNode& n = s.node(i);
+    ASSERT_GE(n.parent, 0);
+    ASSERT_LT(n.parent, i) << "parents are created before children";
+    EXPECT_EQ(s.node(n.parent).depth + 1, n.depth);
+  }
+  EXPECT_EQ(s.best_value(), best);
+  EXPECT_GE(s.best_value(), s.root_value());
+  const ChainPath p = s.path_to(s.best());
+  EXPECT_EQ(p.length, s.node(s.best()).depth);
+  if (p.length > 0) {
+    EXPECT_EQ(s.first_action(), p.actions[0]);
+  }
+}
+
+TEST(ChainSearch, OpponentsAdvanceInThePredictedState) {
+  ChainPlanner planner(chain_test::config());
+  ASSERT_TRUE(planner.plan(busy_scene().view()));
+  const ChainSearch& s = planner.search();
+  const PredictState& root = planner.root();
+  bool some_moved_closer = false;
+  for (int i = 1; i < s.node_count() && !some_moved_closer; ++i) {
+    const PredictState& st = s.node(i).state;
+    for (int o = 0; o < planner.scene().opp_count; ++o)
+      if (st.opps[static_cast<std::size_t>(o)].dist(st.ball) + 0.5 < root.opps[static_cast<std::size_t>(o)].dist(st.ball))
+        some_moved_closer = true;
+  }
+  EXPECT_TRUE(some_moved_closer);
+}
+
+TEST(ChainSearch, EvaluatorIsAPureFunctionWithTerminalValues) {
+  ChainPlanner planner(chain_test::config());
+  ASSERT_TRUE(planner.plan(busy_scene().view()));
+  const ChainConfig cfg = chain_test::config();
+  const Scene& sc = planner.scene();
+  PredictState st = planner.root();
+  const double v1 = evaluate(sc, cfg, st, ChainPath{});
+  EXPECT_EQ(v1, evaluate(sc, cfg, st, ChainPath{}));
+  EXPECT_EQ(v1, planner.search().root_value());
+  st.ball = {20, 40};  // beyond the touch line
+  EXPECT_EQ(evaluate(sc, cfg, st, ChainPath{}), cfg.eval.out_of_pitch);
+  st.ball = {-52.4, 1.0};
+  EXPECT_EQ(evaluate(sc, cfg, st, ChainPath{}), cfg.eval.own_goal);
+  // A risky path is worth less than the same state reached safely.
+  st = planner.root();
+  ChainAction safe, risky;
+  safe.success = 1.0;
+  risky.success = 0.5;
+  ChainPath ps, pr;
+  ps.actions[0] = &safe;
+  pr.actions[0] = &risky;
+  ps.length = pr.length = 1;
+  EXPECT_GT(evaluate(sc, cfg, st, ps), evaluate(sc, cfg, st, pr));
+}
+
+TEST(ChainSearch, RandomScenesNeverExceedTheBudgetAndAlwaysDecide) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(-45, 45), uy(-30, 30);
+  ChainPlanner planner(chain_test::config());
+  for (int k = 0; k < 40; ++k) {
+    const Vec2 self{ux(rng), uy(rng)};
+    Scenario s = Scenario{}.self(7, self, 0.0).ball(self + Vec2{0.6, 0});
+    for (int i = 0; i < 10; ++i) s.teammate(i < 6 ? i + 1 : i + 2, {ux(rng), uy(rng)});
+    for (int i = 0; i < 11; ++i) s.opponent(i + 1, {ux(rng), uy(rng)}, i == 0);
+    ASSERT_TRUE(planner.plan(s.view()));
+    EXPECT_LE(planner.search().stats().nodes_evaluated, 500);
+    const auto d = testkit::run_decision(chain_test::plugin(), {}, s);
+    ASSERT_TRUE(d.kick);
+    EXPECT_TRUE(d.commands.has_body()) << d.kick->label();
+  }
+}
+
+}  // namespace
