@@ -15,7 +15,7 @@ void generate_dribbles(const Scene& sc, const ChainConfig& cfg, const PredictSta
       const Vec2 target = from + dir * d;
       if (!in_pitch(target, 1.0)) continue;
       fill_carry_path(from, target, cfg.dribble_speed, path);
-      const int opp = opponents_reach(sc, cfg, s, path, 0, true);
+      const int opp = opponents_reach(sc, cfg, s, path, 0, true, path.steps + min_margin(cfg) - 1);
       const double success = success_from_margin(opp - path.steps, cfg.risk_steepness);
       if (success < cfg.min_success || success <= 0.0) continue;
       ChainAction a;

@@ -9,7 +9,7 @@ void generate_hold(const Scene& sc, const ChainConfig& cfg, const PredictState& 
   BallPath path;
   path.steps = cfg.hold_steps;
   for (int n = 0; n <= path.steps; ++n) path.pos[static_cast<std::size_t>(n)] = s.ball;
-  const int opp = opponents_reach(sc, cfg, s, path, 0, true);
+  const int opp = opponents_reach(sc, cfg, s, path, 0, true, path.steps + min_margin(cfg) - 1);
   const double success = success_from_margin(opp - path.steps, cfg.risk_steepness);
   if (success < cfg.min_success || success <= 0.0) return;
   ChainAction a;

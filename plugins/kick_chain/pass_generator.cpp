@@ -38,7 +38,7 @@ void try_pass(const PassContext& c, ActionKind kind, int mate, Vec2 target, doub
   BallPath path;
   fill_kick_path(c.sc, c.from, dir * first_speed, ball_steps, path);
   const int arrive = std::max(ball_steps, recv);
-  const int opp = opponents_reach(c.sc, c.cfg, c.s, path, delay, true);
+  const int opp = opponents_reach(c.sc, c.cfg, c.s, path, delay, true, arrive + min_margin(c.cfg) - 1);
   const double success = success_from_margin(opp - arrive, c.cfg.risk_steepness);
   if (success < c.cfg.min_success || success <= 0.0) return;
   ChainAction a;

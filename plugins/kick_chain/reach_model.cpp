@@ -43,8 +43,14 @@ int mate_reach_steps(const Scene& sc, const ChainConfig& cfg, const PredictState
   return steps_to_cover(sc, t, d, d > 1.0 ? cfg.receiver_turn_steps : 0);
 }
 
+int min_margin(const ChainConfig& cfg) {
+  if (cfg.min_success <= 0.0) return 1;
+  if (cfg.min_success >= 1.0) return kNever / 2;
+  return std::max(1, static_cast<int>(std::ceil(-std::log(1.0 - cfg.min_success) / cfg.risk_steepness - 1e-9)));
+}
+
 int opponents_reach(const Scene& sc, const ChainConfig& cfg, const PredictState& s, const BallPath& path, int delay,
-                    bool include_end) {
+                    bool include_end, int give_up) {
   int best = kNever;
   const Vec2 start = path.pos[0];
   const Vec2 end = path.pos[static_cast<std::size_t>(path.steps)];
@@ -65,8 +71,7 @@ int opponents_reach(const Scene& sc, const ChainConfig& cfg, const PredictState&
     const double seg_dist = seg.dist(q);
     if (seg_dist - catch_control <= reach[static_cast<std::size_t>(last_budget)]) {
       if (delay > 0 && q.dist(start) - control <= reach[static_cast<std::size_t>(std::clamp(delay - turn, 0, kMaxSteps))]) {
-        best = 0;
-        break;
+        return 0;
       }
       for (int n = 1; n <= horizon; ++n) {
         const Vec2 b = path.pos[static_cast<std::size_t>(n)];
@@ -82,6 +87,7 @@ int opponents_reach(const Scene& sc, const ChainConfig& cfg, const PredictState&
       const int k = steps_to_cover(sc, t, q.dist(end) - control, turn);
       if (k < kNever) best = std::min(best, std::max(k - delay, path.steps));
     }
+    if (best <= give_up) return best;
   }
   return best;
 }

@@ -21,6 +21,7 @@ ChainAction best_shot(const Scene& sc, const ChainConfig& cfg, const PredictStat
   const int n = cfg.shoot_points;
   BallPath path;
   double best_centre = 1e9;
+  const int give_up_margin = min_margin(cfg);
   for (int k = 0; k < n; ++k) {
     const double y = n == 1 ? 0.0 : -half + 2.0 * half * k / (n - 1);
     const Vec2 target{52.5, y};
@@ -31,8 +32,9 @@ ChainAction best_shot(const Scene& sc, const ChainConfig& cfg, const PredictStat
     const int steps = skills::ball_steps_to_travel(speed, dist, sc.ball_decay);
     if (steps < 1 || steps > kMaxSteps) continue;
     fill_kick_path(sc, from, dir * speed, steps, path);
-    const int opp = opponents_reach(sc, cfg, s, path, kicks - 1, false);
-    const double success = success_from_margin(opp - steps, cfg.risk_steepness);
+    const int opp = opponents_reach(sc, cfg, s, path, kicks - 1, false, steps + give_up_margin - 1);
+    double success = success_from_margin(opp - steps, cfg.risk_steepness);
+    if (success < cfg.min_success) success = 0.0;  // early exits make lower values inexact
     // Ties (e.g. no goalie at all) go to the point nearer the centre.
     if (success > best.success + 1e-9 || (success > 0 && std::fabs(success - best.success) <= 1e-9 && std::fabs(y) < best_centre)) {
       best_centre = std::fabs(y);

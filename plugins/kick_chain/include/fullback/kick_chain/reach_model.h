@@ -29,9 +29,12 @@ int mate_reach_steps(const Scene& sc, const ChainConfig& cfg, const PredictState
 
 /// Earliest cycle (in path time, 0 = the last kick) at which an opponent can control the ball:
 /// on the path (cycles 1..steps, or 0 during `delay` kick cycles before it), and, with
-/// `include_end`, at the path's end point afterwards. kNever when none can.
+/// `include_end`, at the path's end point afterwards. kNever when none can. Returns early with a
+/// value <= `give_up` as soon as some opponent is that fast (the caller rejects the action then).
 int opponents_reach(const Scene& sc, const ChainConfig& cfg, const PredictState& s, const BallPath& path, int delay,
-                    bool include_end);
+                    bool include_end, int give_up = -1);
+/// Smallest step margin whose success reaches cfg.min_success.
+int min_margin(const ChainConfig& cfg);
 
 /// Success of an action whose holder controls the ball `margin` cycles before the first opponent.
 double success_from_margin(int margin, double steepness);
