@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <random>
 #include <vector>
@@ -116,6 +117,7 @@ void BM_ChainSearch(benchmark::State& state) {
   cpu.reserve(200000);
   double total_nodes = 0, total_ms = 0, total_cpu = 0;
   int time_hits = 0, deep = 0;
+  std::array<int, 8> kinds{};  // first action kind + 1 (0: root best, i.e. hold)
   std::size_t i = 0;
   for (auto _ : state) {
     const Scenario& s = scenes[i++ % scenes.size()];
@@ -134,6 +136,8 @@ void BM_ChainSearch(benchmark::State& state) {
     total_ms += t;
     time_hits += st.time_limit_hit ? 1 : 0;
     deep += planner.search().node(planner.search().best()).depth >= 2 ? 1 : 0;
+    const auto* first = planner.search().first_action();
+    ++kinds[first ? static_cast<std::size_t>(first->kind) + 1 : 0];
   }
   state.counters["cpu_p50_ms"] = percentile(cpu, 0.50);
   state.counters["cpu_p99_ms"] = percentile(cpu, 0.99);
@@ -145,6 +149,14 @@ void BM_ChainSearch(benchmark::State& state) {
   state.counters["nodes_per_cpu_ms"] = total_nodes / std::max(total_cpu, 1e-9);
   state.counters["nodes_per_wall_ms"] = total_nodes / std::max(total_ms, 1e-9);
   state.counters["time_limit_share"] = static_cast<double>(time_hits) / static_cast<double>(ms.size());
+  const double n = static_cast<double>(ms.size());
+  state.counters["share_hold"] = (kinds[0] + kinds[1 + static_cast<int>(kick_chain::ActionKind::Hold)]) / n;
+  state.counters["share_dribble"] = kinds[1 + static_cast<int>(kick_chain::ActionKind::Dribble)] / n;
+  state.counters["share_pass"] = (kinds[1 + static_cast<int>(kick_chain::ActionKind::DirectPass)] +
+                                  kinds[1 + static_cast<int>(kick_chain::ActionKind::LeadPass)] +
+                                  kinds[1 + static_cast<int>(kick_chain::ActionKind::ThroughPass)] +
+                                  kinds[1 + static_cast<int>(kick_chain::ActionKind::Cross)]) / n;
+  state.counters["share_shoot"] = kinds[1 + static_cast<int>(kick_chain::ActionKind::Shoot)] / n;
   state.counters["best_depth_ge2_share"] = static_cast<double>(deep) / static_cast<double>(ms.size());
 }
 BENCHMARK(BM_ChainSearch)->Args({500, 3, 5})->Args({500, 3, 80})->Args({500, 2, 80})->Args({500, 4, 80})->Unit(benchmark::kMicrosecond);

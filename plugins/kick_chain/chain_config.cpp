@@ -1,4 +1,5 @@
 #include <fullback/kick_chain/chain_config.h>
+#include <fullback/kick_chain/chain_types.h>
 
 #include <fstream>
 #include <optional>
@@ -104,6 +105,8 @@ ChainConfig ChainConfig::from_params(const Params& p) {
   c.risk_steepness = d("risk_steepness", 0.8, 0.01, 10.0);
   c.min_success = d("min_success", 0.45, 0.0, 1.0);
   c.opponent_chase = d("opponent_chase", 1.0, 0.0, 1.5);
+  c.opponent_chasers = i("opponent_chasers", 2, 0, kMaxOpps);
+  c.opponent_shift = d("opponent_shift", 0.3, 0.0, 1.5);
   EvalWeights& e = c.eval;
   e.ball_x = d("eval_ball_x", 1.0, -kBig, kBig);
   e.goal_dist = d("eval_goal_dist", 1.0, -kBig, kBig);

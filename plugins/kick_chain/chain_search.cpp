@@ -96,7 +96,9 @@ void ChainSearch::run(const Scene& sc, const PredictState& root) {
       c.value = evaluate(sc, cfg_, c.state, path);
       ++stats_.nodes_evaluated;
       stats_.max_depth_reached = std::max(stats_.max_depth_reached, c.depth);
-      if (c.value > pool_[static_cast<std::size_t>(best_)].value) best_ = ci;
+      // The root (doing nothing) is not an action: any generated action beats it, so a pressed
+      // holder plays its best option instead of standing still (hold is the hold generator's).
+      if (best_ == 0 || c.value > pool_[static_cast<std::size_t>(best_)].value) best_ = ci;
       if (c.depth < cfg_.max_depth && !c.action.final) {
         heap_.push_back(ci);
         std::push_heap(heap_.begin(), heap_.end(), by_value);

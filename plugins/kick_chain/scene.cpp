@@ -102,19 +102,25 @@ void apply_action(const Scene& sc, const ChainConfig& cfg, const PredictState& s
   out.holder = a.to;
   out.ball = a.target;
   if (a.kind != ActionKind::Shoot) out.mates[static_cast<std::size_t>(a.to)] = a.target;
-  // Opponents run at the ball's new place for the elapsed cycles, stopping at their reach: the
-  // action was judged to beat them, so they arrive as pressure, not with the ball.
+  // The opponents nearest the ball's new place run at it for the elapsed cycles, the others
+  // shift towards it; all stop at their reach: the action was judged to beat them, so they
+  // arrive as pressure, not with the ball.
+  std::array<double, kMaxOpps> dist{};
+  for (int i = 0; i < sc.opp_count; ++i) dist[static_cast<std::size_t>(i)] = s.opps[static_cast<std::size_t>(i)].dist(out.ball);
+  const int budget = std::clamp(a.steps - cfg.opponent_turn_steps, 0, kMaxSteps);
   for (int i = 0; i < sc.opp_count; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     const int t = sc.opp_type[ui];
-    const Vec2 q = s.opps[ui];
-    const Vec2 to_ball = out.ball - q;
-    const double d = to_ball.length();
+    const double d = dist[ui];
     const double stop = sc.kickable[static_cast<std::size_t>(t)] + cfg.opponent_dist_bonus + 0.1;
     if (d <= stop) continue;
-    const int budget = std::clamp(a.steps - cfg.opponent_turn_steps, 0, kMaxSteps);
-    const double run = sc.reach[static_cast<std::size_t>(t)][static_cast<std::size_t>(budget)] * cfg.opponent_chase;
-    out.opps[ui] = q + to_ball * (std::min(run, d - stop) / d);
+    int nearer = 0;
+    for (int j = 0; j < sc.opp_count && nearer < cfg.opponent_chasers; ++j)
+      if (dist[static_cast<std::size_t>(j)] < d || (dist[static_cast<std::size_t>(j)] == d && j < i)) ++nearer;
+    const double share = nearer < cfg.opponent_chasers ? cfg.opponent_chase : cfg.opponent_shift;
+    const double run = sc.reach[static_cast<std::size_t>(t)][static_cast<std::size_t>(budget)] * share;
+    const Vec2 q = s.opps[ui];
+    out.opps[ui] = q + (out.ball - q) * (std::min(run, d - stop) / d);
   }
   out.offside_x = offside_line(sc, out);
 }

@@ -58,7 +58,7 @@ TEST(ChainSearch, BestIsTheBestValuedNodeOfTheTreeAndParentsLeadToTheRoot) {
   ChainPlanner planner(chain_test::config());
   ASSERT_TRUE(planner.plan(busy_scene().view()));
   const ChainSearch& s = planner.search();
-  double best = s.node(0).value;
+  double best = -1e300;
   for (int i = 1; i < s.node_count(); ++i) {
     best = std::max(best, s.node(i).value);
     const ChainNode& n = s.node(i);
@@ -67,7 +67,9 @@ TEST(ChainSearch, BestIsTheBestValuedNodeOfTheTreeAndParentsLeadToTheRoot) {
     EXPECT_EQ(s.node(n.parent).depth + 1, n.depth);
   }
   EXPECT_EQ(s.best_value(), best);
-  EXPECT_GE(s.best_value(), s.root_value());
+  if (s.node_count() > 1) {
+    EXPECT_GT(s.best(), 0) << "the root is chosen only when no action exists";
+  }
   const ChainPath p = s.path_to(s.best());
   EXPECT_EQ(p.length, s.node(s.best()).depth);
   if (p.length > 0) {

@@ -77,7 +77,9 @@ struct ChainConfig {
   int mate_max_pos_count = 5;         ///< teammates seen longer ago are not passed to
   double risk_steepness = 0.8;        ///< success = 1 - exp(-steepness * step margin)
   double min_success = 0.45;          ///< actions below are not generated
-  double opponent_chase = 1.0;        ///< share of its speed an opponent closes in on the ball per cycle
+  double opponent_chase = 1.0;        ///< share of full speed the chasers close in on the ball
+  int opponent_chasers = 2;           ///< the opponents nearest the ball's new place chase it
+  double opponent_shift = 0.3;        ///< share of full speed the others shift towards it
   EvalWeights eval;
 
   /// Reads and validates every key (throws ParamError naming file:line:col). When `params_file`
@@ -124,7 +126,9 @@ inline constexpr std::array kChainParamSpecs{
     ParamSpec{"mate_max_pos_count", "int", "5", "teammates seen longer ago are not passed to"},
     ParamSpec{"risk_steepness", "double", "0.8", "success = 1 - exp(-steepness * step margin)"},
     ParamSpec{"min_success", "double", "0.45", "actions with a lower success are not generated"},
-    ParamSpec{"opponent_chase", "double", "1.0", "share of full speed opponents close in on the ball"},
+    ParamSpec{"opponent_chase", "double", "1.0", "share of full speed the chasing opponents close in on the ball"},
+    ParamSpec{"opponent_chasers", "int", "2", "the opponents nearest the ball's new place that chase it"},
+    ParamSpec{"opponent_shift", "double", "0.3", "share of full speed the other opponents shift towards the ball"},
     ParamSpec{"eval_ball_x", "double", "1.0", "evaluator: per metre of ball x"},
     ParamSpec{"eval_goal_dist", "double", "1.0", "evaluator: per metre closer than eval_goal_dist_ref to their goal"},
     ParamSpec{"eval_goal_dist_ref", "double", "40.0", "evaluator: reference distance, m"},

@@ -1,7 +1,9 @@
 #pragma once
 // Best-first search over action chains. Nodes live in a pool allocated once (max_nodes + 1)
 // and point to their parent; the frontier is a binary heap of node indices ordered by value.
-// The result is the best-valued node anywhere in the tree (the root when nothing beats it).
+// The result is the best-valued node anywhere in the tree except the root, which is not an
+// action (holding is the hold generator's, and only when it is safe); the root only when no
+// action was generated.
 #include <vector>
 
 #include <fullback/kick_chain/chain_config.h>
