@@ -30,7 +30,7 @@ TEST(ChainScenario, OpenTeammateAheadWithAClearLaneGetsThePass) {
                      .opponent(5, {22, -16})
                      .opponent(2, {-4, 22})
                      .opponent(1, {50, 0}, true);
-  const auto d = testkit::run_decision(plugin(), {}, s);
+  const auto d = testkit::run_decision(plugin(), chain_test::params(), s);
   ASSERT_TRUE(d.kick);
   EXPECT_EQ(d.kick->category, Cat::Pass) << d.kick->label() << " / " << chain_of(s);
   EXPECT_EQ(d.kick->target_unum, 9) << d.kick->label();
@@ -40,7 +40,7 @@ TEST(ChainScenario, OpenTeammateAheadWithAClearLaneGetsThePass) {
 
 TEST(ChainScenario, OpenShotLaneInsideThePenaltyAreaShoots) {
   const auto s = with_ball(9, {40, -3}).opponent(1, {51.5, 2.5}, true).opponent(3, {44, -12}).teammate(10, {38, 10});
-  const auto d = testkit::run_decision(plugin(), {}, s);
+  const auto d = testkit::run_decision(plugin(), chain_test::params(), s);
   ASSERT_TRUE(d.kick);
   EXPECT_EQ(d.kick->category, Cat::Shoot) << d.kick->label() << " / " << chain_of(s);
   EXPECT_NEAR(d.kick->target.x, 52.5, 1e-9);
@@ -54,7 +54,7 @@ TEST(ChainScenario, CoveredTeammateAndFreeSpaceAheadDribbles) {
                      .opponent(4, {12.8, 0.8})  // two markers on the only teammate
                      .opponent(5, {12.6, -0.9})
                      .opponent(1, {50, 0}, true);
-  const auto d = testkit::run_decision(plugin(), {}, s);
+  const auto d = testkit::run_decision(plugin(), chain_test::params(), s);
   ASSERT_TRUE(d.kick);
   EXPECT_EQ(d.kick->category, Cat::Dribble) << d.kick->label() << " / " << chain_of(s);
   EXPECT_GT(d.kick->target.x, -5.0);
@@ -69,7 +69,7 @@ TEST(ChainScenario, BlockedLanesAndCloseOpponentsHoldOrKickSafely) {
                      .opponent(8, {-28.6, -1.3})
                      .opponent(7, {-31.6, 1.0})
                      .opponent(6, {-31.4, -1.2});
-  const auto d = testkit::run_decision(plugin(), {}, s);
+  const auto d = testkit::run_decision(plugin(), chain_test::params(), s);
   ASSERT_TRUE(d.kick);
   EXPECT_TRUE(d.kick->category == Cat::Hold || d.kick->category == Cat::Clear) << d.kick->label() << " / " << chain_of(s);
   EXPECT_TRUE(d.commands.has_body());
@@ -95,7 +95,7 @@ TEST(ChainScenario, BlockedShotButFreeTeammateInFrontOfGoalPassesThenShoots) {
   ASSERT_GE(p.length, 2) << chain_test::describe(search);
   EXPECT_TRUE(kick_chain::is_pass(p.actions[0]->kind)) << chain_test::describe(search);
   EXPECT_EQ(p.last()->kind, kick_chain::ActionKind::Shoot) << chain_test::describe(search);
-  const auto d = testkit::run_decision(plugin(), {}, s);
+  const auto d = testkit::run_decision(plugin(), chain_test::params(), s);
   ASSERT_TRUE(d.kick);
   EXPECT_EQ(d.kick->category, Cat::Pass) << d.kick->label();
   EXPECT_EQ(d.kick->target_unum, 10) << d.kick->label();
@@ -120,7 +120,7 @@ TEST(ChainScenario, ThroughPassIntoSpaceBehindTheDefence) {
 
 TEST(ChainScenario, DecisionLabelCarriesWhatTheLabelGeneratorNeeds) {
   const auto s = with_ball(6, {-10, 0}).teammate(9, {8, 4}).opponent(1, {50, 0}, true).opponent(2, {30, 20});
-  const auto d = testkit::run_decision(plugin(), {}, s);
+  const auto d = testkit::run_decision(plugin(), chain_test::params(), s);
   ASSERT_TRUE(d.kick);
   ASSERT_EQ(d.kick->category, Cat::Pass) << d.kick->label();
   EXPECT_TRUE(d.kick->description == "direct pass" || d.kick->description == "lead pass" ||
@@ -135,15 +135,15 @@ TEST(ChainScenario, EvaluatorWeightsFromTomlChangeTheChoice) {
   // A free teammate 12 m ahead and free space: with the defaults the pass wins; when progress
   // counts for nothing and time costs a lot, keeping the ball (hold) is best.
   const auto s = with_ball(6, {-10, 0}).teammate(9, {2, 0}).opponent(1, {50, 0}, true).opponent(3, {20, 15});
-  const auto base = testkit::run_decision(plugin(), {}, s);
+  const auto base = testkit::run_decision(plugin(), chain_test::params(), s);
   ASSERT_TRUE(base.kick);
   EXPECT_NE(base.kick->category, Cat::Hold) << base.kick->label();
-  const auto lazy = testkit::params_for(plugin(), "eval_ball_x = 0.0\neval_goal_dist = 0.0\neval_time = 5.0");
+  const auto lazy = chain_test::params("eval_ball_x = 0.0\neval_goal_dist = 0.0\neval_time = 5.0");
   const auto d = testkit::run_decision(plugin(), lazy, s);
   ASSERT_TRUE(d.kick);
   EXPECT_EQ(d.kick->category, Cat::Hold) << d.kick->label() << " / " << chain_of(s, "eval_ball_x = 0.0\neval_goal_dist = 0.0\neval_time = 5.0");
   // Backwards progress valued: the ball does not go as far forward as with the defaults.
-  const auto back = testkit::params_for(plugin(), "eval_ball_x = -1.0\neval_goal_dist = 0.0");
+  const auto back = chain_test::params("eval_ball_x = -1.0\neval_goal_dist = 0.0");
   const auto b = testkit::run_decision(plugin(), back, s);
   ASSERT_TRUE(b.kick);
   EXPECT_LT(b.kick->target.x, base.kick->target.x) << b.kick->label() << " vs " << base.kick->label();

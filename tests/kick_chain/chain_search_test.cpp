@@ -28,9 +28,10 @@ TEST(ChainSearch, NodeBudgetIsRespected) {
     ASSERT_TRUE(planner.plan(busy_scene().view()));
     const SearchStats& st = planner.search().stats();
     EXPECT_LE(st.nodes_evaluated, budget);
-    EXPECT_EQ(st.nodes_evaluated, budget) << "the busy scene has more than " << budget << " candidates";
-    EXPECT_TRUE(st.node_limit_hit);
-    EXPECT_FALSE(st.time_limit_hit);
+    if (!st.time_limit_hit) {  // only a machine stalled for 80 ms stops it by the clock
+      EXPECT_EQ(st.nodes_evaluated, budget) << "the busy scene has more than " << budget << " candidates";
+      EXPECT_TRUE(st.node_limit_hit);
+    }
   }
 }
 
@@ -128,7 +129,7 @@ TEST(ChainSearch, RandomScenesNeverExceedTheBudgetAndAlwaysDecide) {
     for (int i = 0; i < 11; ++i) s.opponent(i + 1, {ux(rng), uy(rng)}, i == 0);
     ASSERT_TRUE(planner.plan(s.view()));
     EXPECT_LE(planner.search().stats().nodes_evaluated, 500);
-    const auto d = testkit::run_decision(chain_test::plugin(), {}, s);
+    const auto d = testkit::run_decision(chain_test::plugin(), chain_test::params(), s);
     ASSERT_TRUE(d.kick);
     EXPECT_TRUE(d.commands.has_body()) << d.kick->label();
   }

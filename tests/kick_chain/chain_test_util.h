@@ -14,8 +14,16 @@ namespace chain_test {
 
 inline const fullback::PluginDescriptor& plugin() { return fullback_plugin_descriptor_kick_chain(); }
 
+/// Behaviour tests must not depend on how busy the machine is: unless a test sets it, the wall
+/// clock budget is the largest allowed, so the node budget ends the search.
+inline std::string untimed(std::string_view toml) {
+  std::string t(toml);
+  if (t.find("time_budget_ms") == std::string::npos) t += "\ntime_budget_ms = 80.0";
+  return t;
+}
+inline fullback::Params params(std::string_view toml = "") { return fullback::testkit::params_for(plugin(), untimed(toml)); }
 inline fullback::kick_chain::ChainConfig config(std::string_view toml = "") {
-  return fullback::kick_chain::ChainConfig::from_params(fullback::testkit::params_for(plugin(), toml));
+  return fullback::kick_chain::ChainConfig::from_params(params(toml));
 }
 
 /// "direct pass->9 (p 0.98) | shoot (p 0.93) value 250.1"
