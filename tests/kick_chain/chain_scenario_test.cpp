@@ -149,4 +149,19 @@ TEST(ChainScenario, EvaluatorWeightsFromTomlChangeTheChoice) {
   EXPECT_LT(b.kick->target.x, base.kick->target.x) << b.kick->label() << " vs " << base.kick->label();
 }
 
+TEST(ChainScenario, WingerCrossesToTheFreeTeammateInFrontOfGoal) {
+  const auto s = with_ball(7, {42, -18})
+                     .teammate(9, {38, 2})
+                     .opponent(1, {51.5, 0}, true)
+                     .opponent(2, {45, -16})    // at the winger
+                     .opponent(3, {46, 12})     // the last defender: #9 is onside
+                     .opponent(4, {30, -10});
+  kick_chain::ChainPlanner planner(chain_test::config("direct_pass_max_depth = 0\nlead_pass_max_depth = 0\nthrough_pass_max_depth = 0"));
+  ASSERT_TRUE(planner.plan(s.view()));
+  const auto* first = planner.search().first_action();
+  ASSERT_NE(first, nullptr) << chain_test::describe(planner.search());
+  EXPECT_EQ(first->kind, kick_chain::ActionKind::Cross) << chain_test::describe(planner.search());
+  EXPECT_EQ(planner.scene().mate_unum[static_cast<std::size_t>(first->to)], 9);
+}
+
 }  // namespace
