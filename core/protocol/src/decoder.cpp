@@ -14,8 +14,8 @@ using detail::ParseError;
 namespace {
 
 bool parse_side(std::string_view s, Side& out) {
-  if (s == "l") out = Side::Left;
-  else if (s == "r") out = Side::Right;
+  if (is(s, "l")) out = Side::Left;
+  else if (is(s, "r")) out = Side::Right;
   else return false;
   return true;
 }
@@ -117,38 +117,38 @@ MessageType Decoder::decode_body(std::string_view datagram) {
   bool ok = true;
   switch (name.size()) {
     case 2:
-      if (name == "ok") { type = MessageType::Ok; ok = parse_reply(c, reply_, e); }
+      if (is(name, "ok")) { type = MessageType::Ok; ok = parse_reply(c, reply_, e); }
       break;
     case 3:
-      if (name == "see") { type = MessageType::See; ok = detail::parse_see(c, see_, e); }
+      if (is(name, "see")) { type = MessageType::See; ok = detail::parse_see(c, see_, e); }
       break;
     case 4:
-      if (name == "hear") { type = MessageType::Hear; ok = detail::parse_hear(c, hear_, e); }
-      else if (name == "init") { type = MessageType::Init; ok = parse_init(c, init_, last_play_mode_, e); }
+      if (is(name, "hear")) { type = MessageType::Hear; ok = detail::parse_hear(c, hear_, e); }
+      else if (is(name, "init")) { type = MessageType::Init; ok = parse_init(c, init_, last_play_mode_, e); }
       break;
     case 5:
-      if (name == "think") { type = MessageType::Think; ok = c.close() || fail(c, e, "expected ')'"); }
-      else if (name == "error") { type = MessageType::Error; ok = parse_reply(c, reply_, e); }
-      else if (name == "score") { type = MessageType::Score; ok = parse_score(c, score_, e); }
+      if (is(name, "think")) { type = MessageType::Think; ok = c.close() || fail(c, e, "expected ')'"); }
+      else if (is(name, "error")) { type = MessageType::Error; ok = parse_reply(c, reply_, e); }
+      else if (is(name, "score")) { type = MessageType::Score; ok = parse_score(c, score_, e); }
       break;
     case 7:
-      if (name == "warning") { type = MessageType::Warning; ok = parse_reply(c, reply_, e); }
+      if (is(name, "warning")) { type = MessageType::Warning; ok = parse_reply(c, reply_, e); }
       break;
     case 9:
-      if (name == "fullstate") {
+      if (is(name, "fullstate")) {
         type = MessageType::Fullstate;
         ok = detail::parse_fullstate(c, fullstate_, last_play_mode_, e);
-      } else if (name == "reconnect") {
+      } else if (is(name, "reconnect")) {
         type = MessageType::Reconnect;
         ok = parse_reconnect(c, init_, last_play_mode_, e);
       }
       break;
     case 10:
-      if (name == "sense_body") { type = MessageType::SenseBody; ok = detail::parse_sense_body(c, sense_body_, e); }
-      else if (name == "see_global") { type = MessageType::SeeGlobal; ok = detail::parse_see_global(c, see_global_, e); }
+      if (is(name, "sense_body")) { type = MessageType::SenseBody; ok = detail::parse_sense_body(c, sense_body_, e); }
+      else if (is(name, "see_global")) { type = MessageType::SeeGlobal; ok = detail::parse_see_global(c, see_global_, e); }
       break;
     case 11:
-      if (name == "player_type") {
+      if (is(name, "player_type")) {
         type = MessageType::PlayerTypeMsg;
         player_type_ = PlayerType{};
         ok = detail::parse_player_type(c, player_type_, stats_.param_errors, e);
@@ -157,16 +157,16 @@ MessageType Decoder::decode_body(std::string_view datagram) {
       }
       break;
     case 12:
-      if (name == "server_param") {
+      if (is(name, "server_param")) {
         type = MessageType::ServerParam;
         ok = detail::parse_server_params(c, server_params_, stats_.param_errors, e);
-      } else if (name == "player_param") {
+      } else if (is(name, "player_param")) {
         type = MessageType::PlayerParam;
         ok = detail::parse_player_params(c, player_params_, stats_.param_errors, e);
       }
       break;
     case 18:
-      if (name == "change_player_type") {
+      if (is(name, "change_player_type")) {
         type = MessageType::ChangePlayerType;
         ok = parse_change_player_type(c, change_player_type_, e);
       }

@@ -42,10 +42,10 @@ bool parse_player(SexpTokenizer& c, FullstatePlayer& p, ParseError& e) {
       std::string_view name;
       if (!c.atom(name)) return fail(c, e, "bad player item");
       bool ok;
-      if (name == "stamina") {
+      if (is(name, "stamina")) {
         ok = c.number(p.stamina) && c.number(p.effort) && c.number(p.recovery);
         if (ok && !c.number(p.capacity)) p.capacity = 0;
-      } else if (name == "focus_point") {
+      } else if (is(name, "focus_point")) {
         ok = c.number(p.focus_dist) && c.number(p.focus_dir);
       } else {
         if (!c.skip_to_close()) return fail(c, e, "bad player item");
@@ -78,11 +78,11 @@ bool parse_fullstate(SexpTokenizer& c, FullstateMessage& m, PlayMode& last_mode,
     if (c.open()) {  // an object: ((b) ...) or ((p ...) ...)
       std::string_view kind;
       if (!c.atom(kind)) return fail(c, e, "bad object name");
-      if (kind == "b") {
+      if (is(kind, "b")) {
         if (!c.close() || !c.number(m.ball_x) || !c.number(m.ball_y) || !c.number(m.ball_vx) ||
             !c.number(m.ball_vy) || !c.close())
           return fail(c, e, "bad ball");
-      } else if (kind == "p") {
+      } else if (is(kind, "p")) {
         if (m.player_count == static_cast<int>(m.players.size())) return fail(c, e, "too many players");
         if (!parse_player(c, m.players[static_cast<std::size_t>(m.player_count)], e)) return false;
         ++m.player_count;
@@ -94,35 +94,35 @@ bool parse_fullstate(SexpTokenizer& c, FullstateMessage& m, PlayMode& last_mode,
     std::string_view name;
     if (!c.atom(name)) return fail(c, e, "bad item");
     bool ok = true;
-    if (name == "pmode") {
+    if (is(name, "pmode")) {
       std::string_view mode;
       if (!c.atom(mode)) return fail(c, e, "bad play mode");
       const std::optional<PlayMode> pm = find_play_mode(mode, last_mode);
       if (!pm) return fail(c, e, "unknown play mode");
       m.play_mode = *pm;
-    } else if (name == "vmode") {
+    } else if (is(name, "vmode")) {
       std::string_view qs, ws;
       if (!c.atom(qs) || !c.atom(ws)) return fail(c, e, "bad view mode");
-      if (qs == "high") m.view_quality = ViewQuality::High;
-      else if (qs == "low") m.view_quality = ViewQuality::Low;
+      if (is(qs, "high")) m.view_quality = ViewQuality::High;
+      else if (is(qs, "low")) m.view_quality = ViewQuality::Low;
       else return fail(c, e, "bad view quality");
       const std::optional<ViewWidth> w = parse_view_width(ws);
       if (!w) return fail(c, e, "bad view width");
       m.view_width = *w;
-    } else if (name == "count") {
+    } else if (is(name, "count")) {
       int* const counts[] = {&m.kick_count, &m.dash_count, &m.turn_count, &m.catch_count, &m.move_count,
                              &m.turn_neck_count, &m.change_view_count, &m.say_count, &m.change_focus_count};
       int n = 0;
       while (n < 9 && c.integer(*counts[n])) ++n;
       if (n < 8) return fail(c, e, "bad count");
       if (n == 8) m.change_focus_count = 0;
-    } else if (name == "arm") {
+    } else if (is(name, "arm")) {
       if (!parse_arm(c, m.arm_movable, m.arm_expires, m.arm_target_dist, m.arm_target_dir, m.arm_count, e))
         return false;
       continue;
-    } else if (name == "score") {
+    } else if (is(name, "score")) {
       ok = c.integer(m.our_score) && c.integer(m.their_score);
-    } else if (name == "ball") {  // protocol 5-7
+    } else if (is(name, "ball")) {  // protocol 5-7
       ok = c.number(m.ball_x) && c.number(m.ball_y) && c.number(m.ball_vx) && c.number(m.ball_vy);
     } else {
       if (!c.skip_to_close()) return fail(c, e, "bad item");

@@ -61,23 +61,23 @@ bool parse_hear(SexpTokenizer& c, HearMessage& m, ParseError& e) {
   std::string_view who;
   if (!c.atom(who)) return fail(c, e, "bad sender");
   using S = HearMessage::Sender;
-  if (who == "referee" && !m.has_dir) {
+  if (is(who, "referee") && !m.has_dir) {
     if (!finish_referee(c, m, e)) return false;
-  } else if (who == "self" && !m.has_dir) {
+  } else if (is(who, "self") && !m.has_dir) {
     m.sender = S::Self;
     if (!parse_text(c, m.text, e)) return false;
-  } else if (who == "coach" && !m.has_dir) {
+  } else if (is(who, "coach") && !m.has_dir) {
     m.sender = S::Coach;
     if (!parse_text(c, m.text, e)) return false;
-  } else if ((who == "online_coach_left" || who == "online_coach_right") && !m.has_dir) {
-    m.sender = who == "online_coach_left" ? S::OnlineCoachLeft : S::OnlineCoachRight;
+  } else if ((is(who, "online_coach_left") || is(who, "online_coach_right")) && !m.has_dir) {
+    m.sender = is(who, "online_coach_left") ? S::OnlineCoachLeft : S::OnlineCoachRight;
     if (!parse_text(c, m.text, e)) return false;
-  } else if (who == "our") {
+  } else if (is(who, "our")) {
     m.sender = S::Teammate;
     if (!c.integer(m.unum)) return fail(c, e, "bad teammate number");
     if (c.peek_close()) m.partial = true;
     else if (!parse_text(c, m.text, e)) return false;
-  } else if (who == "opp") {
+  } else if (is(who, "opp")) {
     m.sender = S::Opponent;
     if (c.peek_close()) m.partial = true;
     else if (!parse_text(c, m.text, e)) return false;

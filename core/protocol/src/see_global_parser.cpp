@@ -45,14 +45,14 @@ bool parse_see_global(SexpTokenizer& c, SeeGlobalMessage& m, ParseError& e) {
     if (!c.open() || !c.open()) return fail(c, e, "expected object");
     std::string_view kind;
     if (!c.atom(kind)) return fail(c, e, "bad object name");
-    if (kind == "g") {  // goals: fixed positions, skipped
+    if (is(kind, "g")) {  // goals: fixed positions, skipped
       if (!c.skip_to_close() || !c.skip_to_close()) return fail(c, e, "bad goal");
-    } else if (kind == "b") {
+    } else if (is(kind, "b")) {
       if (!c.close() || !c.number(m.ball_x) || !c.number(m.ball_y) || !c.number(m.ball_vx) ||
           !c.number(m.ball_vy) || !c.close())
         return fail(c, e, "bad ball");
       m.has_ball = true;
-    } else if (kind == "p") {
+    } else if (is(kind, "p")) {
       if (m.player_count == static_cast<int>(m.players.size())) return fail(c, e, "too many players");
       if (!parse_global_player(c, m.players[static_cast<std::size_t>(m.player_count)], e)) return false;
       ++m.player_count;

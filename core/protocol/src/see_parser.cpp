@@ -94,7 +94,7 @@ bool parse_see(SexpTokenizer& c, SeeMessage& m, ParseError& e) {
     std::string_view team;
     int unum = 0;
     bool goalie = false;
-    if (kind == "f" || kind == "flag") {
+    if (is(kind, "f") || is(kind, "flag")) {
       std::string_view w[3];
       int n = 0;
       while (!c.close()) {
@@ -104,7 +104,7 @@ bool parse_see(SexpTokenizer& c, SeeMessage& m, ParseError& e) {
       landmark = flag_id(w, n);
       if (landmark < 0) return fail(c, e, "unknown flag");
       k = ObjKind::Flag;
-    } else if (kind == "g" || kind == "goal") {
+    } else if (is(kind, "g") || is(kind, "goal")) {
       std::string_view side;
       if (!c.atom(side)) return fail(c, e, "bad goal name");
       if (is1(side, 'r')) landmark = 8;
@@ -112,10 +112,10 @@ bool parse_see(SexpTokenizer& c, SeeMessage& m, ParseError& e) {
       else return fail(c, e, "bad goal name");
       if (!c.close()) return fail(c, e, "bad goal name");
       k = ObjKind::Goal;
-    } else if (kind == "b" || kind == "ball") {
+    } else if (is(kind, "b") || is(kind, "ball")) {
       if (!c.close()) return fail(c, e, "bad ball name");
       k = ObjKind::Ball;
-    } else if (kind == "p" || kind == "player") {
+    } else if (is(kind, "p") || is(kind, "player")) {
       if (!c.close()) {
         if (!c.text(team)) return fail(c, e, "bad player team");
         if (!c.close()) {
@@ -127,7 +127,7 @@ bool parse_see(SexpTokenizer& c, SeeMessage& m, ParseError& e) {
         }
       }
       k = ObjKind::Player;
-    } else if (kind == "l" || kind == "line") {
+    } else if (is(kind, "l") || is(kind, "line")) {
       std::string_view which;
       if (!c.atom(which) || !parse_line_id(which, line) || !c.close()) return fail(c, e, "bad line name");
       k = ObjKind::Line;

@@ -4,6 +4,7 @@
 // so any byte sequence is safe to feed it. Nesting is never followed recursively.
 #include <array>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -135,6 +136,12 @@ inline bool parse_int(std::string_view s, int& out) noexcept {
   return true;
 }
 
+/// Token equality with a literal; the constant length lets the compiler inline the compare.
+template <std::size_t N>
+inline bool is(std::string_view s, const char (&word)[N]) noexcept {
+  return s.size() == N - 1 && std::memcmp(s.data(), word, N - 1) == 0;
+}
+
 /// True when the token looks like the start of a number (digit, '-', '+' or '.').
 constexpr bool looks_numeric(std::string_view s) {
   if (s.empty()) return false;
@@ -257,10 +264,18 @@ class SexpTokenizer {
   }
 
   /// Consumes the given keyword if it is the next atom.
+  template <std::size_t N>
+  bool keyword(const char (&word)[N]) noexcept {
+    const char* save = p_;
+    std::string_view a;
+    if (atom(a) && is(a, word)) return true;
+    p_ = save;
+    return false;
+  }
   bool keyword(std::string_view word) noexcept {
     const char* save = p_;
     std::string_view a;
-    if (atom(a) && a == word) return true;
+    if (atom(a) && a == word) return true;  // runtime word: plain compare
     p_ = save;
     return false;
   }
