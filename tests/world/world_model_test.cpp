@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include <fullback/sdk/geom/angle.h>
 #include <fullback/world/world_model.h>
 
@@ -262,6 +265,29 @@ TEST_F(WorldModelTest, ChangePlayerTypeSetsOwnAndTeammateTypes) {
   m.type_id = 8;
   wm.update_change_player_type(m);
   EXPECT_EQ(wm.state().self.type_id, 8);
+}
+
+TEST_F(WorldModelTest, BadSightingsAreSkippedWithoutPoisoningTheState) {
+  TruePose p{{-5.0, 3.0}, 20.0, 0.0};
+  start(Side::Left, p);
+  protocol::SeeMessage bad = test::make_see(2, p);
+  bad.landmarks[0].dist = std::nan("");
+  bad.landmarks[1].id = 99;            // unknown landmark id
+  bad.landmark_count = 500;            // more than the array holds
+  bad.has_ball = true;
+  bad.ball.dist = std::numeric_limits<double>::infinity();
+  bad.player_count = 1000;
+  bad.players[0].dist = std::nan("");
+  protocol::SenseBodyMessage sb = test::make_sense_body(2, p);
+  sb.speed = std::nan("");
+  wm.update_sense_body(sb, CommandSet{});
+  wm.update_see(bad);
+  wm.prepare_decision();
+  const WorldState& s = wm.state();
+  EXPECT_TRUE(std::isfinite(s.self.pos.x) && std::isfinite(s.self.pos.y));
+  EXPECT_TRUE(std::isfinite(s.self.body));
+  EXPECT_LT(s.self.pos.dist(p.pos), 0.3);
+  for (int i = 0; i < s.player_count; ++i) EXPECT_TRUE(std::isfinite(s.players[static_cast<std::size_t>(i)].pos.x));
 }
 
 }  // namespace

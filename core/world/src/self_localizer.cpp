@@ -171,6 +171,7 @@ SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, doubl
     const protocol::SeenLandmark& l = see.landmarks[static_cast<std::size_t>(i)];
     Vec2 g;
     if (l.close || !landmark_global_position(l.id, g)) continue;
+    if (!std::isfinite(l.dist) || !std::isfinite(l.dir) || l.dist <= 0.0) continue;
     const DistanceInterval iv = seen_distance_interval(l.dist, qstep_l);
     Mark& m = pb.marks[static_cast<std::size_t>(pb.mark_count++)];
     m.pos = g * sign;
@@ -186,6 +187,7 @@ SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, doubl
   };
   for (int i = 0; i < see.line_count && i < 4; ++i) {
     const protocol::SeenLine& sl = see.lines[static_cast<std::size_t>(i)];
+    if (!std::isfinite(sl.dir)) continue;
     const LineGeometry lg = line_geometry(sl.id);
     const double normal = lg.outward_normal_deg + frame_rot;
     const double value = lg.value * sign;
@@ -231,6 +233,7 @@ SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, doubl
       have = true;
     }
   }
+  if (!std::isfinite(best.pos.x) || !std::isfinite(best.pos.y) || !std::isfinite(best.face)) return out;
   out.ok = true;
   out.pos = best.pos;
   out.face = best.face;
@@ -247,6 +250,7 @@ SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, doubl
     }
     if (gated.has_pos || gated.has_face) {
       const Solve s = gauss_newton(pb, best.pos, best.face, &gated, 3);
+      if (!std::isfinite(s.pos.x) || !std::isfinite(s.pos.y) || !std::isfinite(s.face)) return out;
       out.pos = s.pos;
       out.face = s.face;
       out.used_prior = true;

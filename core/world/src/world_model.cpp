@@ -134,7 +134,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
     // Neck: dead-reckon exactly, keep it only while consistent with the truncated report.
     double neck_pred = neck_;
     if (necked && last_sent.turn_neck) neck_pred = neck_after_turn(neck_, last_sent.turn_neck->moment, sp);
-    const double n = sb.neck;
+    const double n = std::isfinite(sb.neck) ? std::clamp(sb.neck, sp.minneckang, sp.maxneckang) : neck_;
     const double lo = n > 0 ? n : n < 0 ? n - 1.0 : -1.0;
     const double hi = n > 0 ? n + 1.0 : n < 0 ? n : 1.0;
     neck_ = (neck_pred >= lo - 0.01 && neck_pred <= hi + 0.01) ? neck_pred : untruncate(n);
@@ -142,9 +142,11 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
     if (first) { have_face_ = true; face_var_ = 400.0; }
     // In before_kick_off the server zeroes every velocity, and the direction of a zero
     // velocity is reported as trunc(norm(0 - face)): a face measurement without a see.
-    if (state_.play_mode == PlayMode::BeforeKickOff && sb.speed == 0.0) {
-      const double meas_face = normalize_deg(-untruncate(sb.speed_dir));
-      const double meas_var = sb.speed_dir == 0.0 ? 0.34 : 0.09;
+    const double sb_speed = std::isfinite(sb.speed) ? std::max(sb.speed, 0.0) : speed_;
+    const double sb_speed_dir = std::isfinite(sb.speed_dir) ? sb.speed_dir : 0.0;
+    if (state_.play_mode == PlayMode::BeforeKickOff && sb_speed == 0.0) {
+      const double meas_face = normalize_deg(-untruncate(sb_speed_dir));
+      const double meas_var = sb_speed_dir == 0.0 ? 0.34 : 0.09;
       const double w = face_var_ / (face_var_ + meas_var);
       const double face_now = normalize_deg(body_ + neck_);
       body_ = normalize_deg(face_now + w * normalize_deg(meas_face - face_now) - neck_);
@@ -153,8 +155,8 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
     const double face = body_ + neck_;
 
     // Velocity from sense_body (speed and truncated direction relative to the head).
-    speed_ = sb.speed;
-    speed_dir_ = sb.speed_dir;
+    speed_ = sb_speed;
+    speed_dir_ = sb_speed_dir;
     vel_ = speed_ > 0 ? Vec2::polar(speed_, face + untruncate(speed_dir_)) : Vec2{};
 
     if (moved) {
@@ -271,7 +273,7 @@ void WorldModel::update_see(const protocol::SeeMessage& see) {
   };
 
   // Ball.
-  if (see.has_ball) {
+  if (see.has_ball && std::isfinite(see.ball.dist) && std::isfinite(see.ball.dir)) {
     const protocol::SeenBall& b = see.ball;
     double hw = 0;
     const PolarSighting ps = make_polar(b.dist, b.dir, b.has_change, b.dist_change, b.dir_change, hw);
@@ -292,8 +294,10 @@ void WorldModel::update_see(const protocol::SeeMessage& see) {
 
   // Players.
   int n = 0;
-  for (int i = 0; i < see.player_count && n < static_cast<int>(sightings_.size()); ++i) {
+  const int seen_players = std::min(see.player_count, static_cast<int>(see.players.size()));
+  for (int i = 0; i < seen_players && n < static_cast<int>(sightings_.size()); ++i) {
     const protocol::SeenPlayer& p = see.players[static_cast<std::size_t>(i)];
+    if (!std::isfinite(p.dist) || !std::isfinite(p.dir)) continue;
     PlayerSighting& s = sightings_[static_cast<std::size_t>(n++)];
     s = PlayerSighting{};
     if (p.team.empty()) s.team = TeamTag::Unknown;
