@@ -57,6 +57,26 @@ TEST(WorldReplay, TranscriptDecodes) {
   EXPECT_EQ(t->params.type_count, 18);
 }
 
+TEST(WorldReplay, SelfBodySensorsMatchTheFullstate) {
+  auto t = load();
+  ASSERT_TRUE(t);
+  wm_accuracy::Replayer r(*t);
+  int n = 0, stamina_ok = 0, recovery_ok = 0, neck_ok = 0;
+  while (r.step()) {
+    if (!r.fwm().has_data() || !r.cycle().has_fullstate) continue;
+    const SelfInfo& w = r.wm().state().self;
+    const SelfInfo& f = r.fwm().state().self;
+    ++n;
+    stamina_ok += std::fabs(w.stamina - f.stamina) < 0.01 && std::fabs(w.effort - f.effort) < 1e-4;
+    recovery_ok += std::fabs(w.recovery - f.recovery) < 1e-3;
+    neck_ok += std::fabs(w.neck - f.neck) < 0.6;
+  }
+  ASSERT_GT(n, 400);
+  EXPECT_EQ(stamina_ok, n);
+  EXPECT_GT(recovery_ok, n * 95 / 100);
+  EXPECT_GT(neck_ok, n * 95 / 100);
+}
+
 TEST(WorldReplay, AccuracyAgainstFullstateInPlayOn) {
   auto t = load();
   ASSERT_TRUE(t);

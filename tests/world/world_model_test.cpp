@@ -4,6 +4,7 @@
 #include <limits>
 
 #include <fullback/sdk/geom/angle.h>
+#include <fullback/world/derived_state.h>
 #include <fullback/world/world_model.h>
 
 #include "see_builder.h"
@@ -265,6 +266,40 @@ TEST_F(WorldModelTest, ChangePlayerTypeSetsOwnAndTeammateTypes) {
   m.type_id = 8;
   wm.update_change_player_type(m);
   EXPECT_EQ(wm.state().self.type_id, 8);
+}
+
+TEST_F(WorldModelTest, RecoveryFromTheCapacityDrop) {
+  wm.set_identity(Side::Left, 10, false, "Us");
+  protocol::SenseBodyMessage sb = test::make_sense_body(1, TruePose{});
+  sb.stamina = 7945;
+  sb.capacity = 130555;
+  wm.update_sense_body(sb, CommandSet{});
+  sb.time = 2;
+  sb.stamina = 7000;
+  sb.capacity = 130555 - 36;  // recovered 36 = 0.8 * stamina_inc_max 45
+  wm.update_sense_body(sb, CommandSet{});
+  EXPECT_NEAR(wm.state().self.recovery, 0.8, 1e-9);
+  sb.time = 3;
+  sb.stamina = 8000;  // capped by stamina_max: says nothing about recovery
+  sb.capacity = 130519 - 10;
+  wm.update_sense_body(sb, CommandSet{});
+  EXPECT_NEAR(wm.state().self.recovery, 0.8, 1e-9);
+}
+
+TEST(DerivedState, TackleAndCatchProbabilities) {
+  const ServerParams sp;
+  const PlayerType t;
+  // fail = (1/2)^6 for a ball 1 m straight ahead
+  EXPECT_NEAR(tackle_success_probability({1.0, 0.0}, sp, sp.tackle_exponent), 1.0 - std::pow(0.5, 6), 1e-12);
+  EXPECT_EQ(tackle_success_probability({-0.5, 0.0}, sp, sp.tackle_exponent), 0.0);  // tackle_back_dist 0
+  EXPECT_EQ(tackle_success_probability({2.5, 0.0}, sp, sp.tackle_exponent), 0.0);
+  EXPECT_NEAR(catch_success_probability({1.0, 0.0}, sp, t), 1.0, 1e-12);
+  EXPECT_NEAR(catch_success_probability({0.0, 1.1}, sp, t), 1.0, 1e-12);  // catch dir 90
+  EXPECT_EQ(catch_success_probability({1.3, 0.0}, sp, t), 0.0);
+  EXPECT_EQ(catch_success_probability({-1.0, 0.0}, sp, t), 0.0);  // behind: beyond +-90
+  PlayerType stretched;
+  stretched.catchable_area_l_stretch = 1.2;  // l_max 1.44, l_min 0.96
+  EXPECT_NEAR(catch_success_probability({1.2, 0.0}, sp, stretched), 0.5, 1e-9);
 }
 
 TEST_F(WorldModelTest, BadSightingsAreSkippedWithoutPoisoningTheState) {

@@ -186,6 +186,22 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   players_.age(player_motion());
 
   SelfInfo& s = state_.self;
+  // Recovery is not sent. It only falls, by recover_dec per step at low stamina (physics.md
+  // §6); and the capacity drops by exactly the stamina recovered in the step, so
+  // inc / stamina_inc_max measures it (capacity is printed with 6 digits: +-0.5 above 1e5).
+  if (!first && std::isfinite(sb.capacity) && std::isfinite(sb.stamina)) {
+    if (sb.stamina <= sp.recover_dec_thr * sp.stamina_max) s.recovery = std::max(sp.recover_min, s.recovery - sp.recover_dec);
+    const double inc = prev_capacity_ - sb.capacity;
+    const double print_step = sb.capacity >= 1e5 ? 1.0 : sb.capacity >= 1e4 ? 0.1 : 0.01;
+    if (inc > 1e-9 && sb.capacity > 0.0 && sb.stamina < sp.stamina_max - 1e-6 && type.stamina_inc_max > 0.0) {
+      const double measured = inc / type.stamina_inc_max;
+      if (std::fabs(measured - s.recovery) > 1.01 * print_step / type.stamina_inc_max)
+        s.recovery = std::clamp(measured, sp.recover_min, 1.0);
+    } else if (sb.capacity > prev_capacity_ + 1e-9) {
+      s.recovery = sp.recover_init;  // capacity refilled: the referee recovered everyone
+    }
+  }
+  prev_capacity_ = sb.capacity;
   s.stamina = sb.stamina;
   s.effort = sb.effort;
   s.stamina_capacity = sb.capacity;
@@ -277,7 +293,7 @@ void WorldModel::update_see(const protocol::SeeMessage& see) {
     const protocol::SeenBall& b = see.ball;
     double hw = 0;
     const PolarSighting ps = make_polar(b.dist, b.dir, b.has_change, b.dist_change, b.dir_change, hw);
-    ball_.update(ps);
+    ball_.update(ps, 9.0);  // tight gate: a kick we did not see restarts the filter
     ball_pos_count_ = 0;
     if (b.has_change) ball_vel_count_ = 0;
     else if (ball_.vel_var() < 0.01) ball_vel_count_ = std::min(ball_vel_count_, 1);

@@ -48,6 +48,7 @@ class WorldModel {
   int sign_ = 1;                 // +1 left, -1 right
   bool have_sense_body_ = false;
   int last_sb_time_ = -1;
+  double prev_capacity_ = 0;
 
   // Self estimate (own-team frame).
   Vec2 pos_;
