@@ -202,6 +202,23 @@ TEST_F(WorldModelTest, BallVelocityFromDistChangeAndDeadReckoning) {
   EXPECT_EQ(wm.state().ball.pos_count, 1);
 }
 
+TEST_F(WorldModelTest, BallMissingFromTheViewConeIsMovedOutOfIt) {
+  TruePose p{{0.0, 0.0}, 0.0, 0.0};
+  wm.set_identity(Side::Left, 10, false, "Us");
+  wm.update_sense_body(test::make_sense_body(1, p), CommandSet{});
+  protocol::SeeMessage see = test::make_see(1, p);
+  test::set_ball(see, p, {10.0, 2.0});
+  wm.update_see(see);
+  wm.update_sense_body(test::make_sense_body(2, p), CommandSet{});
+  wm.update_see(test::make_see(2, p));  // no ball although it should be straight ahead
+  wm.prepare_decision();
+  const BallInfo& b = wm.state().ball;
+  const double off = std::fabs(normalize_deg((b.pos - wm.state().self.pos).dir_deg() - wm.state().self.face));
+  EXPECT_GT(off, 60.0);  // outside the 120 deg cone
+  EXPECT_NEAR(b.pos.dist(wm.state().self.pos), 10.2, 0.6);
+  EXPECT_GE(b.pos_count, 10);
+}
+
 TEST_F(WorldModelTest, KickableAndTackleWhenTheBallIsClose) {
   TruePose p{{0.0, 0.0}, 0.0, 0.0};
   wm.set_identity(Side::Left, 10, false, "Us");

@@ -298,12 +298,20 @@ void WorldModel::update_see(const protocol::SeeMessage& see) {
     if (b.has_change) ball_vel_count_ = 0;
     else if (ball_.vel_var() < 0.01) ball_vel_count_ = std::min(ball_vel_count_, 1);
   } else if (ball_.initialized()) {
-    // Not seen although it should be: the estimate is wrong; widen it.
+    // Not seen although the estimate lies in the view cone: the ball is outside it. Move the
+    // estimate just outside the nearest cone edge (or the close-view circle) and widen it.
     const Vec2 rel = ball_.pos() - pos_;
     const double half = 0.5 * visible_angle_deg(state_.self.view_width, sp.visible_angle);
-    const double unc = 1.0 + 2.0 * std::sqrt(ball_.pos_var());
-    if (rel.length() > unc && angle_diff_deg(rel.dir_deg(), face) + std::atan2(unc, rel.length()) * kRad2Deg < half) {
-      ball_.inflate(25.0, 1.0);
+    const double d = rel.length();
+    const double off = normalize_deg(rel.dir_deg() - face);
+    if (d < sp.visible_distance) {
+      ball_.shift(rel.with_length(sp.visible_distance + 0.3 - d));
+      ball_.inflate(1.0, 0.25);
+      ball_pos_count_ = std::max(ball_pos_count_, 5);
+    } else if (std::fabs(off) < half - 1.0) {
+      const double edge = off >= 0 ? half + 3.0 : -(half + 3.0);
+      ball_.shift(Vec2::polar(d, face + edge) - rel);
+      ball_.inflate(4.0, 1.0);
       ball_pos_count_ = std::max(ball_pos_count_, 10);
     }
   }
