@@ -98,6 +98,30 @@ TEST(WorldReplay, AccuracyAgainstFullstateInPlayOn) {
   EXPECT_GT(s.player_coverage[1], 0.95);
 }
 
+TEST(WorldReplay, GoalieCatchAndHeldBall) {
+  std::string error;
+  auto t = wm_accuracy::load_transcript(FULLBACK_WORLD_TEST_DATA "/synch_fullstate_l1_goalie_t225-274.txt", error);
+  ASSERT_TRUE(t) << error;
+  EXPECT_TRUE(t->goalie);
+  wm_accuracy::Replayer r(*t);
+  double catch_at_240 = -1;
+  int held = 0;
+  double held_err = 0;
+  while (r.step()) {
+    const WorldState& w = r.wm().state();
+    const WorldState& f = r.fwm().state();
+    if (!r.fwm().has_data()) continue;
+    if (w.time == 240 && catch_at_240 < 0) catch_at_240 = w.self.catch_probability;  // the goalie sent (catch) here
+    if (f.play_mode == PlayMode::GoalieCatchBall_l) {
+      ++held;
+      held_err += w.ball.pos.dist(f.ball.pos);
+    }
+  }
+  EXPECT_GT(catch_at_240, 0.9);
+  ASSERT_GT(held, 5);
+  EXPECT_LT(held_err / held, 0.1);  // the ball follows the goalie, also through its (move)
+}
+
 // ---- the same match seen from the right side -------------------------------------------
 std::string_view mirror_referee_text(std::string_view text, std::deque<std::string>& store) {
   std::string s(text);

@@ -269,8 +269,16 @@ TEST_F(WorldModelTest, RefereeMessagesSetPlayModeScoreAndHeard) {
   EXPECT_EQ(wm.state().last_referee_mode, PlayMode::KickOff_l);
   EXPECT_EQ(wm.state().heard_count, 2);
   EXPECT_EQ(wm.state().heard[1].text.view(), "kick_off_l");
-  // A new cycle clears the heard list.
+  // A message after the decision is kept for the next one, then the list starts over.
+  wm.prepare_decision();
+  h.text = "play_on";
+  h.play_mode = PlayMode::PlayOn;
+  wm.update_hear(h);
   wm.update_sense_body(test::make_sense_body(6, TruePose{}), CommandSet{});
+  EXPECT_EQ(wm.state().heard_count, 1);
+  EXPECT_EQ(wm.state().heard[0].text.view(), "play_on");
+  wm.prepare_decision();
+  wm.update_sense_body(test::make_sense_body(7, TruePose{}), CommandSet{});
   EXPECT_EQ(wm.state().heard_count, 0);
 }
 

@@ -27,7 +27,10 @@ void FullstateWorldModel::update_fullstate(const protocol::FullstateMessage& fs)
   state_.play_mode = fs.play_mode;
   state_.our_score = fs.our_score;
   state_.their_score = fs.their_score;
-  state_.heard_count = 0;
+  if (decision_done_) {  // keep what was heard since the last decision
+    state_.heard_count = 0;
+    decision_done_ = false;
+  }
 
   state_.ball.pos = {fs.ball_x * s, fs.ball_y * s};
   state_.ball.vel = {fs.ball_vx * s, fs.ball_vy * s};
@@ -94,6 +97,10 @@ void FullstateWorldModel::update_fullstate(const protocol::FullstateMessage& fs)
 }
 
 void FullstateWorldModel::update_hear(const protocol::HearMessage& hear) {
+  if (decision_done_) {
+    state_.heard_count = 0;
+    decision_done_ = false;
+  }
   // Play mode and score come from the fullstate itself; keep the messages and cards.
   const PlayMode mode = state_.play_mode;
   const int ours = state_.our_score, theirs = state_.their_score;
@@ -105,6 +112,9 @@ void FullstateWorldModel::update_hear(const protocol::HearMessage& hear) {
   }
 }
 
-void FullstateWorldModel::prepare_decision() { fill_derived(state_, *params_); }
+void FullstateWorldModel::prepare_decision() {
+  fill_derived(state_, *params_);
+  decision_done_ = true;
+}
 
 }  // namespace fullback::world

@@ -90,6 +90,14 @@ double ObjectFilter::position_mahalanobis(Vec2 pos, double extra_var) const {
   return d.dot(s.inverse() * d);
 }
 
+void ObjectFilter::stop() {
+  x_(2) = x_(3) = 0.0;
+  p_.topRightCorner<2, 2>().setZero();
+  p_.bottomLeftCorner<2, 2>().setZero();
+  p_(2, 3) = p_(3, 2) = 0.0;
+  p_(2, 2) = p_(3, 3) = 1e-6;
+}
+
 void ObjectFilter::update_velocity(Vec2 vel, double var) {
   if (!initialized_) return;
   Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();

@@ -105,7 +105,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   const bool first = !have_sense_body_;
   state_.stoppage_steps = (!first && sb.time == last_sb_time_) ? state_.stoppage_steps + 1 : 0;
   state_.time = sb.time;
-  state_.heard_count = 0;
+  consume_heard();
 
   // Which of last cycle's commands the server executed (sense_body counters).
   const bool kicked = !first && sb.kick_count > counts_[0];
@@ -180,9 +180,17 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
 
   // Ball and players move one step.
   predict_ball(sb, kicked, last_sent);
+  if (holding_ball_ && (kicked || state_.play_mode == PlayMode::PlayOn)) holding_ball_ = false;
+  if (holding_ball_) {
+    // A caught ball sits in front of the goalie (physics.md §9), also after its moves.
+    const PlayerType& t = params_->type(state_.self.type_id);
+    ball_.reset(pos_ + Vec2::polar(t.player_size + sp.ball_size, body_), pos_var_ + 0.01, {}, 1e-6);
+    ball_pos_count_ = std::min(ball_pos_count_, 1);
+    ball_vel_count_ = std::min(ball_vel_count_, 1);
+  }
   if (ball_pos_count_ < kNeverSeen) ++ball_pos_count_;
   if (ball_vel_count_ < kNeverSeen) ++ball_vel_count_;
-  if (is_set_play_with_ball_at_rest(state_.play_mode) && ball_.initialized()) ball_.update_velocity({}, 1e-4);
+  if (is_set_play_with_ball_at_rest(state_.play_mode) && ball_.initialized()) ball_.stop();
   players_.age(player_motion());
 
   SelfInfo& s = state_.self;
@@ -349,16 +357,30 @@ void WorldModel::update_see(const protocol::SeeMessage& see) {
   export_state();
 }
 
+void WorldModel::consume_heard() {
+  // The heard list holds what arrived since the last decision (referee messages come
+  // mid-cycle, after that cycle's decision, and must not be lost at the next sense_body).
+  if (decision_done_) {
+    state_.heard_count = 0;
+    decision_done_ = false;
+  }
+}
+
 void WorldModel::update_hear(const protocol::HearMessage& hear) {
+  consume_heard();
   const PlayMode before = state_.play_mode;
   apply_hear(state_, cards_, hear, state_.self.side == Side::Neutral ? Side::Left : state_.self.side);
+  if (hear.sender == protocol::HearMessage::Sender::Referee && state_.self.goalie) {
+    const std::string_view ours = state_.self.side == Side::Right ? "goalie_catch_ball_r" : "goalie_catch_ball_l";
+    if (hear.text == ours) holding_ball_ = true;
+  }
   if (state_.play_mode != before) {
     const PlayMode m = state_.play_mode;
     if (m == PlayMode::KickOff_l || m == PlayMode::KickOff_r || m == PlayMode::BeforeKickOff) {
       ball_.reset({0, 0}, 1e-4, {}, 1e-6);  // the referee puts the ball on the centre spot
       ball_pos_count_ = std::min(ball_pos_count_, 1);
     } else if (is_set_play_with_ball_at_rest(m) && ball_.initialized()) {
-      ball_.update_velocity({}, 1e-4);
+      ball_.stop();
     }
   }
 }
@@ -404,6 +426,7 @@ void WorldModel::export_state() {
 void WorldModel::prepare_decision() {
   export_state();
   fill_derived(state_, *params_);
+  decision_done_ = true;
 }
 
 }  // namespace fullback::world

@@ -26,6 +26,7 @@ class FullstateWorldModel {
   CardBook cards_;
   bool has_data_ = false;
   int last_time_ = -1;
+  bool decision_done_ = false;
 };
 
 }  // namespace fullback::world

@@ -41,8 +41,10 @@ class ObjectFilter {
   /// the filter was re-initialised from it (a kick, a teleport or a wrong match).
   bool update(const PolarSighting& s, double gate_chi2 = 25.0);
 
-  /// Velocity-only update (e.g. the ball is known to be at rest in a set play).
+  /// Velocity-only update.
   void update_velocity(Vec2 vel, double var);
+  /// The object is known to be at rest (the ball in a set play): velocity 0, position kept.
+  void stop();
 
   /// Squared Mahalanobis distance of a position to the current estimate (for matching).
   double position_mahalanobis(Vec2 pos, double extra_var) const;

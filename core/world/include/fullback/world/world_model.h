@@ -25,7 +25,9 @@ class WorldModel {
   /// Starts a cycle: dead-reckons self, ball and players with the commands sent last cycle.
   void update_sense_body(const protocol::SenseBodyMessage& sb, const CommandSet& last_sent);
   void update_see(const protocol::SeeMessage& see);
-  void update_hear(const protocol::HearMessage& hear);        ///< play modes, goals, messages
+  /// Play modes, goals, messages. state().heard holds the messages since the last
+  /// prepare_decision (up to kMaxHeard).
+  void update_hear(const protocol::HearMessage& hear);
   void update_change_player_type(const protocol::ChangePlayerTypeMessage& m);
   /// Derived fields: kickable, ball distance, tackle/catch probabilities, offside line,
   /// player distances.
@@ -40,6 +42,7 @@ class WorldModel {
   void predict_ball(const protocol::SenseBodyMessage& sb, bool kicked, const CommandSet& last_sent);
   void export_state();
   void apply_kick_off_placement();
+  void consume_heard();
   PlayerMotion player_motion() const;
   double self_decay() const;
 
@@ -49,6 +52,7 @@ class WorldModel {
   bool have_sense_body_ = false;
   int last_sb_time_ = -1;
   double prev_capacity_ = 0;
+  bool decision_done_ = false;   // the heard list was handed to a decision
 
   // Self estimate (own-team frame).
   Vec2 pos_;
@@ -71,6 +75,7 @@ class WorldModel {
   ObjectFilter ball_;
   int ball_pos_count_ = kNeverSeen;
   int ball_vel_count_ = kNeverSeen;
+  bool holding_ball_ = false;    // our goalie caught it
 
   // Other players.
   PlayerTracker players_;
