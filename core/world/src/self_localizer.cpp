@@ -222,17 +222,22 @@ SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, doubl
   }
   if (pb.mark_count < 2 || cand_count == 0) return out;
 
-  Solve best;
-  bool have = false;
+  // Candidates differ by tens of degrees when wrong, so their cost before refinement already
+  // tells them apart: refine only the best one.
+  int best_c = 0;
+  double best_cost = 0;
+  Vec2 best_p0;
   for (int c = 0; c < cand_count; ++c) {
     const double f = cand[static_cast<std::size_t>(c)];
     const Vec2 p0 = position_for_face(pb, f);
-    const Solve s = gauss_newton(pb, p0, f, nullptr, 6);
-    if (!have || s.cost < best.cost) {
-      best = s;
-      have = true;
+    const double cost = gauss_newton(pb, p0, f, nullptr, 0).cost;
+    if (c == 0 || cost < best_cost) {
+      best_cost = cost;
+      best_c = c;
+      best_p0 = p0;
     }
   }
+  const Solve best = gauss_newton(pb, best_p0, cand[static_cast<std::size_t>(best_c)], nullptr, 6);
   if (!std::isfinite(best.pos.x) || !std::isfinite(best.pos.y) || !std::isfinite(best.face)) return out;
   out.ok = true;
   out.pos = best.pos;
