@@ -39,6 +39,17 @@ TEST_F(WorldModelTest, LocalizesFromTheFirstSee) {
   EXPECT_EQ(s.self.pos_count, 0);
 }
 
+TEST_F(WorldModelTest, SeeBeforeAnySenseBody) {
+  // The first see after connecting can come before any step (protocol.md §6.1.9).
+  TruePose p{{-12.0, -7.0}, 100.0, 0.0};
+  wm.set_identity(Side::Left, 7, false, "Us");
+  wm.update_see(test::make_see(0, p));
+  wm.prepare_decision();
+  EXPECT_TRUE(wm.state().valid);
+  EXPECT_LT(wm.state().self.pos.dist(p.pos), 0.2);
+  EXPECT_LT(angle_diff_deg(wm.state().self.body, 100.0), 1.0);
+}
+
 TEST_F(WorldModelTest, RightSideStateIsInTheOwnTeamFrame) {
   TruePose p{{15.0, -8.0}, -120.0, 20.0};  // global
   start(Side::Right, p);
