@@ -78,6 +78,24 @@ TEST_F(WorldModelTest, DeadReckonsADash) {
   EXPECT_EQ(s.self.pos_count, 1);
 }
 
+TEST_F(WorldModelTest, DeadReckonsADashThatEndsInACollision) {
+  TruePose p{{-30.0, 0.0}, 0.0, 0.0};
+  start(Side::Left, p);
+  const Vec2 before = wm.state().self.pos;
+  CommandSet dash;
+  dash.body = Dash{100, 0};
+  // Moved 0.6, then the collision turned the decayed 0.24 into -0.024.
+  TruePose after = p;
+  after.vel = {-0.024, 0.0};
+  protocol::SenseBodyMessage sb = test::make_sense_body(2, after);
+  sb.dash_count = 1;
+  sb.collision_player = true;
+  wm.update_sense_body(sb, dash);
+  wm.prepare_decision();
+  EXPECT_NEAR(wm.state().self.pos.x - before.x, 0.6, 0.05);
+  EXPECT_TRUE(wm.state().self.collided_player);
+}
+
 TEST_F(WorldModelTest, DeadReckonsATurnAndTheNeck) {
   TruePose p{{0.0, 0.0}, 0.0, 0.0};
   start(Side::Left, p);

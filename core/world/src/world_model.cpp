@@ -112,6 +112,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   const bool turned = !first && sb.turn_count > counts_[2];
   const bool necked = !first && sb.turn_neck_count > counts_[3];
   const bool moved = !first && sb.move_count > counts_[4];
+  const bool dashed = !first && sb.dash_count > counts_[1];
   counts_[0] = sb.kick_count;
   counts_[1] = sb.dash_count;
   counts_[2] = sb.turn_count;
@@ -155,6 +156,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
     const double face = body_ + neck_;
 
     // Velocity from sense_body (speed and truncated direction relative to the head).
+    const Vec2 prev_vel = vel_;
     speed_ = sb_speed;
     speed_dir_ = sb_speed_dir;
     vel_ = speed_ > 0 ? Vec2::polar(speed_, face + untruncate(speed_dir_)) : Vec2{};
@@ -167,11 +169,19 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
       }
     } else if (have_pos_) {
       const double decay = self_decay();
-      pos_ += vel_ / decay;  // moved by the pre-decay velocity
-      const double sq = 0.01 / kSqrt3 / 2.0 / decay;
-      const double sd = speed_ * (0.5 / kSqrt3) * kDeg2Rad / decay;
-      pos_var_ += sq * sq + sd * sd + 1e-5;
-      if (sb.collision_player || sb.collision_post || sb.collision_ball) pos_var_ += 0.05;
+      if (sb.collision_player || sb.collision_post || sb.collision_ball) {
+        // The reported velocity was multiplied by -0.1 after the move: the move itself is
+        // last velocity + our dash (physics.md §3, §10), plus an unknown separation push.
+        const BodyCommand none;
+        const Vec2 v_post = predict_self_velocity(prev_vel, dashed ? last_sent.body : none, body_, state_.self.effort, type, sp);
+        pos_ += v_post / decay;
+        pos_var_ += 0.05;
+      } else {
+        pos_ += vel_ / decay;  // moved by the pre-decay velocity
+        const double sq = 0.01 / kSqrt3 / 2.0 / decay;
+        const double sd = speed_ * (0.5 / kSqrt3) * kDeg2Rad / decay;
+        pos_var_ += sq * sq + sd * sd + 1e-5;
+      }
     }
     apply_kick_off_placement();
     if (pos_count_ < kNeverSeen) ++pos_count_;
