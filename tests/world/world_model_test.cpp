@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include <fullback/sdk/geom/angle.h>
+#include <fullback/world/derived_state.h>
 #include <fullback/world/world_model.h>
 
 #include "see_builder.h"
@@ -35,6 +39,17 @@ TEST_F(WorldModelTest, LocalizesFromTheFirstSee) {
   EXPECT_EQ(s.self.pos_count, 0);
 }
 
+TEST_F(WorldModelTest, SeeBeforeAnySenseBody) {
+  // The first see after connecting can come before any step (protocol.md §6.1.9).
+  TruePose p{{-12.0, -7.0}, 100.0, 0.0};
+  wm.set_identity(Side::Left, 7, false, "Us");
+  wm.update_see(test::make_see(0, p));
+  wm.prepare_decision();
+  EXPECT_TRUE(wm.state().valid);
+  EXPECT_LT(wm.state().self.pos.dist(p.pos), 0.2);
+  EXPECT_LT(angle_diff_deg(wm.state().self.body, 100.0), 1.0);
+}
+
 TEST_F(WorldModelTest, RightSideStateIsInTheOwnTeamFrame) {
   TruePose p{{15.0, -8.0}, -120.0, 20.0};  // global
   start(Side::Right, p);
@@ -61,6 +76,24 @@ TEST_F(WorldModelTest, DeadReckonsADash) {
   EXPECT_NEAR(s.self.pos.y - before.y, 0.0, 0.02);
   EXPECT_NEAR(s.self.vel.x, 0.24, 0.01);
   EXPECT_EQ(s.self.pos_count, 1);
+}
+
+TEST_F(WorldModelTest, DeadReckonsADashThatEndsInACollision) {
+  TruePose p{{-30.0, 0.0}, 0.0, 0.0};
+  start(Side::Left, p);
+  const Vec2 before = wm.state().self.pos;
+  CommandSet dash;
+  dash.body = Dash{100, 0};
+  // Moved 0.6, then the collision turned the decayed 0.24 into -0.024.
+  TruePose after = p;
+  after.vel = {-0.024, 0.0};
+  protocol::SenseBodyMessage sb = test::make_sense_body(2, after);
+  sb.dash_count = 1;
+  sb.collision_player = true;
+  wm.update_sense_body(sb, dash);
+  wm.prepare_decision();
+  EXPECT_NEAR(wm.state().self.pos.x - before.x, 0.6, 0.05);
+  EXPECT_TRUE(wm.state().self.collided_player);
 }
 
 TEST_F(WorldModelTest, DeadReckonsATurnAndTheNeck) {
@@ -198,6 +231,23 @@ TEST_F(WorldModelTest, BallVelocityFromDistChangeAndDeadReckoning) {
   EXPECT_EQ(wm.state().ball.pos_count, 1);
 }
 
+TEST_F(WorldModelTest, BallMissingFromTheViewConeIsMovedOutOfIt) {
+  TruePose p{{0.0, 0.0}, 0.0, 0.0};
+  wm.set_identity(Side::Left, 10, false, "Us");
+  wm.update_sense_body(test::make_sense_body(1, p), CommandSet{});
+  protocol::SeeMessage see = test::make_see(1, p);
+  test::set_ball(see, p, {10.0, 2.0});
+  wm.update_see(see);
+  wm.update_sense_body(test::make_sense_body(2, p), CommandSet{});
+  wm.update_see(test::make_see(2, p));  // no ball although it should be straight ahead
+  wm.prepare_decision();
+  const BallInfo& b = wm.state().ball;
+  const double off = std::fabs(normalize_deg((b.pos - wm.state().self.pos).dir_deg() - wm.state().self.face));
+  EXPECT_GT(off, 60.0);  // outside the 120 deg cone
+  EXPECT_NEAR(b.pos.dist(wm.state().self.pos), 10.2, 0.6);
+  EXPECT_GE(b.pos_count, 10);
+}
+
 TEST_F(WorldModelTest, KickableAndTackleWhenTheBallIsClose) {
   TruePose p{{0.0, 0.0}, 0.0, 0.0};
   wm.set_identity(Side::Left, 10, false, "Us");
@@ -248,8 +298,16 @@ TEST_F(WorldModelTest, RefereeMessagesSetPlayModeScoreAndHeard) {
   EXPECT_EQ(wm.state().last_referee_mode, PlayMode::KickOff_l);
   EXPECT_EQ(wm.state().heard_count, 2);
   EXPECT_EQ(wm.state().heard[1].text.view(), "kick_off_l");
-  // A new cycle clears the heard list.
+  // A message after the decision is kept for the next one, then the list starts over.
+  wm.prepare_decision();
+  h.text = "play_on";
+  h.play_mode = PlayMode::PlayOn;
+  wm.update_hear(h);
   wm.update_sense_body(test::make_sense_body(6, TruePose{}), CommandSet{});
+  EXPECT_EQ(wm.state().heard_count, 1);
+  EXPECT_EQ(wm.state().heard[0].text.view(), "play_on");
+  wm.prepare_decision();
+  wm.update_sense_body(test::make_sense_body(7, TruePose{}), CommandSet{});
   EXPECT_EQ(wm.state().heard_count, 0);
 }
 
@@ -262,6 +320,63 @@ TEST_F(WorldModelTest, ChangePlayerTypeSetsOwnAndTeammateTypes) {
   m.type_id = 8;
   wm.update_change_player_type(m);
   EXPECT_EQ(wm.state().self.type_id, 8);
+}
+
+TEST_F(WorldModelTest, RecoveryFromTheCapacityDrop) {
+  wm.set_identity(Side::Left, 10, false, "Us");
+  protocol::SenseBodyMessage sb = test::make_sense_body(1, TruePose{});
+  sb.stamina = 7945;
+  sb.capacity = 130555;
+  wm.update_sense_body(sb, CommandSet{});
+  sb.time = 2;
+  sb.stamina = 7000;
+  sb.capacity = 130555 - 36;  // recovered 36 = 0.8 * stamina_inc_max 45
+  wm.update_sense_body(sb, CommandSet{});
+  EXPECT_NEAR(wm.state().self.recovery, 0.8, 1e-9);
+  sb.time = 3;
+  sb.stamina = 8000;  // capped by stamina_max: says nothing about recovery
+  sb.capacity = 130519 - 10;
+  wm.update_sense_body(sb, CommandSet{});
+  EXPECT_NEAR(wm.state().self.recovery, 0.8, 1e-9);
+}
+
+TEST(DerivedState, TackleAndCatchProbabilities) {
+  const ServerParams sp;
+  const PlayerType t;
+  // fail = (1/2)^6 for a ball 1 m straight ahead
+  EXPECT_NEAR(tackle_success_probability({1.0, 0.0}, sp, sp.tackle_exponent), 1.0 - std::pow(0.5, 6), 1e-12);
+  EXPECT_EQ(tackle_success_probability({-0.5, 0.0}, sp, sp.tackle_exponent), 0.0);  // tackle_back_dist 0
+  EXPECT_EQ(tackle_success_probability({2.5, 0.0}, sp, sp.tackle_exponent), 0.0);
+  EXPECT_NEAR(catch_success_probability({1.0, 0.0}, sp, t), 1.0, 1e-12);
+  EXPECT_NEAR(catch_success_probability({0.0, 1.1}, sp, t), 1.0, 1e-12);  // catch dir 90
+  EXPECT_EQ(catch_success_probability({1.3, 0.0}, sp, t), 0.0);
+  EXPECT_EQ(catch_success_probability({-1.0, 0.0}, sp, t), 0.0);  // behind: beyond +-90
+  PlayerType stretched;
+  stretched.catchable_area_l_stretch = 1.2;  // l_max 1.44, l_min 0.96
+  EXPECT_NEAR(catch_success_probability({1.2, 0.0}, sp, stretched), 0.5, 1e-9);
+}
+
+TEST_F(WorldModelTest, BadSightingsAreSkippedWithoutPoisoningTheState) {
+  TruePose p{{-5.0, 3.0}, 20.0, 0.0};
+  start(Side::Left, p);
+  protocol::SeeMessage bad = test::make_see(2, p);
+  bad.landmarks[0].dist = std::nan("");
+  bad.landmarks[1].id = 99;            // unknown landmark id
+  bad.landmark_count = 500;            // more than the array holds
+  bad.has_ball = true;
+  bad.ball.dist = std::numeric_limits<double>::infinity();
+  bad.player_count = 1000;
+  bad.players[0].dist = std::nan("");
+  protocol::SenseBodyMessage sb = test::make_sense_body(2, p);
+  sb.speed = std::nan("");
+  wm.update_sense_body(sb, CommandSet{});
+  wm.update_see(bad);
+  wm.prepare_decision();
+  const WorldState& s = wm.state();
+  EXPECT_TRUE(std::isfinite(s.self.pos.x) && std::isfinite(s.self.pos.y));
+  EXPECT_TRUE(std::isfinite(s.self.body));
+  EXPECT_LT(s.self.pos.dist(p.pos), 0.3);
+  for (int i = 0; i < s.player_count; ++i) EXPECT_TRUE(std::isfinite(s.players[static_cast<std::size_t>(i)].pos.x));
 }
 
 }  // namespace

@@ -171,6 +171,7 @@ SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, doubl
     const protocol::SeenLandmark& l = see.landmarks[static_cast<std::size_t>(i)];
     Vec2 g;
     if (l.close || !landmark_global_position(l.id, g)) continue;
+    if (!std::isfinite(l.dist) || !std::isfinite(l.dir) || l.dist <= 0.0) continue;
     const DistanceInterval iv = seen_distance_interval(l.dist, qstep_l);
     Mark& m = pb.marks[static_cast<std::size_t>(pb.mark_count++)];
     m.pos = g * sign;
@@ -186,6 +187,7 @@ SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, doubl
   };
   for (int i = 0; i < see.line_count && i < 4; ++i) {
     const protocol::SeenLine& sl = see.lines[static_cast<std::size_t>(i)];
+    if (!std::isfinite(sl.dir)) continue;
     const LineGeometry lg = line_geometry(sl.id);
     const double normal = lg.outward_normal_deg + frame_rot;
     const double value = lg.value * sign;
@@ -220,17 +222,23 @@ SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, doubl
   }
   if (pb.mark_count < 2 || cand_count == 0) return out;
 
-  Solve best;
-  bool have = false;
+  // Candidates differ by tens of degrees when wrong, so their cost before refinement already
+  // tells them apart: refine only the best one.
+  int best_c = 0;
+  double best_cost = 0;
+  Vec2 best_p0;
   for (int c = 0; c < cand_count; ++c) {
     const double f = cand[static_cast<std::size_t>(c)];
     const Vec2 p0 = position_for_face(pb, f);
-    const Solve s = gauss_newton(pb, p0, f, nullptr, 6);
-    if (!have || s.cost < best.cost) {
-      best = s;
-      have = true;
+    const double cost = gauss_newton(pb, p0, f, nullptr, 0).cost;
+    if (c == 0 || cost < best_cost) {
+      best_cost = cost;
+      best_c = c;
+      best_p0 = p0;
     }
   }
+  const Solve best = gauss_newton(pb, best_p0, cand[static_cast<std::size_t>(best_c)], nullptr, 6);
+  if (!std::isfinite(best.pos.x) || !std::isfinite(best.pos.y) || !std::isfinite(best.face)) return out;
   out.ok = true;
   out.pos = best.pos;
   out.face = best.face;
@@ -247,6 +255,7 @@ SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, doubl
     }
     if (gated.has_pos || gated.has_face) {
       const Solve s = gauss_newton(pb, best.pos, best.face, &gated, 3);
+      if (!std::isfinite(s.pos.x) || !std::isfinite(s.pos.y) || !std::isfinite(s.face)) return out;
       out.pos = s.pos;
       out.face = s.face;
       out.used_prior = true;
