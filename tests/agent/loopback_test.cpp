@@ -322,3 +322,32 @@ TEST(Loopback, ReconnectSendsReconnect) {
   const std::string out = out_capture.take();
   EXPECT_NE(out.find("fullback-player HeliosL 4:"), std::string::npos) << out;
 }
+
+TEST(Loopback, OnlineCoachTurnsItsEyeOnAndAnswersThink) {
+  FakeServer server;
+  StdoutCapture out_capture;
+  auto o = options_for(server);
+  o.coach = true;
+  o.port_given = true;  // the fake listens on one port for everything
+  auto code = std::async(std::launch::async, [o] { return run_online_coach(o); });
+  const auto init = server.recv_init(3000);
+  ASSERT_TRUE(init);
+  EXPECT_EQ(*init, "(init HeliosL (version 19))");
+  server.send_game("(init l ok)");
+  const auto eye = server.recv_game(2000);
+  ASSERT_TRUE(eye);
+  EXPECT_EQ(*eye, "(eye on)");
+  for (int i = 0; i < 3; ++i) {
+    server.send_game("(think)");
+    const auto done = server.recv_game(2000);
+    ASSERT_TRUE(done);
+    EXPECT_EQ(*done, "(done)");
+  }
+  server.send_game("(hear 10 referee time_over)");
+  const auto bye = server.recv_game(2000);
+  ASSERT_TRUE(bye);
+  EXPECT_EQ(*bye, "(bye)");
+  EXPECT_EQ(code.get(), kExitOk);
+  const std::string out = out_capture.take();
+  EXPECT_NE(out.find("fullback-player HeliosL coach: cycles=3 "), std::string::npos) << out;
+}
