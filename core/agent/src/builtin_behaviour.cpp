@@ -319,7 +319,10 @@ void BuiltinBehaviour::decide_body(const WorldState& wm, CommandSet& out) {
   }
   Vec2 home = play_position(wm.self.unum, wm.ball.pos);
   if (wm.offside_line_count < 20) home.x = std::min(home.x, wm.offside_line_x - 1.0);
-  if (!go_to(wm, home, 2.0, dash_power(wm, false), out)) face(wm, wm.ball.pos, out);
+  // Small corrections at a power the stamina recovers from; hurry only when far out of place.
+  const double power = wm.self.pos.dist(home) > 8.0 ? dash_power(wm, false)
+                                                    : std::min(dash_power(wm, false), t.stamina_inc_max);
+  if (!go_to(wm, home, 2.0, power, out)) face(wm, wm.ball.pos, out);
 }
 
 void BuiltinBehaviour::decide_goalie(const WorldState& wm, CommandSet& out) {
