@@ -176,3 +176,17 @@ TEST(DecisionTiming, SeeBeforeTheFirstSenseBodyOnlyAnchors) {
   EXPECT_FALSE(t.on_see(0, 101.0));              // stale see of an older cycle
   EXPECT_TRUE(t.pending());
 }
+
+TEST(DecisionTiming, SwitchingToSynchModeKeepsTheCounts) {
+  DecisionTiming t(normal_mode());
+  t.on_sense_body(1, ViewWidth::Normal, 0.0);
+  t.on_decided(1.0, DecisionTrigger::Deadline);
+  t.set_synch_mode(true);
+  EXPECT_TRUE(t.synch_mode());
+  t.on_sense_body(2, ViewWidth::Normal, 100.0);
+  EXPECT_FALSE(t.deadline_ms().has_value());  // now it waits for (think)
+  EXPECT_TRUE(t.on_think(160.0));
+  t.on_decided(161.0, DecisionTrigger::Think);
+  EXPECT_EQ(t.decisions(), 2);
+  EXPECT_EQ(t.missed(), 0);
+}

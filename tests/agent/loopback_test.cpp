@@ -316,6 +316,11 @@ TEST(Loopback, ReconnectSendsReconnect) {
   ASSERT_TRUE(init);
   EXPECT_EQ(*init, "(reconnect HeliosL 4)");
   server.send_game("(reconnect l before_kick_off)");
+  // No server_param after a reconnect: a (think) must still get its (done).
+  server.send_game("(think)");
+  const auto done = server.recv_game(2000);
+  ASSERT_TRUE(done);
+  EXPECT_TRUE(done->ends_with("(done)")) << *done;
   server.send_game("(hear 0 referee time_over)");
   EXPECT_TRUE(server.recv_game(2000));
   EXPECT_EQ(player.wait(), kExitOk);

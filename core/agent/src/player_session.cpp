@@ -219,6 +219,13 @@ struct PlayerSession::Impl {
         wm.update_change_player_type(decoder.change_player_type());
         break;
       case MessageType::Think:
+        if (!synch) {
+          // Only a synch-mode server sends (think); after a reconnect no server_param told us.
+          synch = true;
+          timing.set_synch_mode(true);
+          tracker.set_strict(true);
+          log.write(LogLevel::Info, "system", "(think) received: synch mode");
+        }
         if (timing.on_think(t)) pending = DecisionTrigger::Think;
         else send("(done)");  // every think needs its done, even a repeated one
         break;

@@ -29,6 +29,11 @@ class DecisionTiming {
  public:
   explicit DecisionTiming(const TimingConfig& cfg = {});
 
+  /// Switches the mode, keeping the counts (e.g. a (think) after a reconnect, which resends
+  /// no server_param, shows the server runs in synch mode).
+  void set_synch_mode(bool synch) { cfg_.synch_mode = synch; }
+  bool synch_mode() const { return cfg_.synch_mode; }
+
   /// A sense_body started a new simulation step (each sense_body is a step, also when the
   /// cycle number is frozen in stoppages). `width` is the view width the message reports.
   void on_sense_body(int time, ViewWidth width, double now_ms);
