@@ -35,7 +35,13 @@ void mark_legs(Player& p) {
 
 double speed_rate(const SimContext& ctx) {
   const auto& sp = ctx.sp();
-  return 0.5 + 0.5 * (ctx.state.ball.vel.length() / (sp.ball_speed_max * sp.ball_decay));
+  return 0.5 + 0.5 * (detail::len(ctx.state.ball.vel) / (sp.ball_speed_max * sp.ball_decay));
+}
+
+// Non-finite arguments (NaN, inf) would poison the state; the command is ignored instead.
+template <class... T>
+bool finite(T... v) {
+  return (std::isfinite(v) && ...);
 }
 
 }  // namespace
@@ -46,6 +52,7 @@ bool ball_kickable(const SimContext& ctx, const Player& p) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const Dash& c) {
+  if (!finite(c.power, c.dir)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.body_done) return CommandResult::Ignored;
   dash_leg(ctx, p, p.leg_l, c.power, c.dir);
@@ -54,6 +61,9 @@ CommandResult apply_command(SimContext& ctx, int index, const Dash& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const BipedalDash& c) {
+  if ((c.left && !finite(c.left->power, c.left->dir)) || (c.right && !finite(c.right->power, c.right->dir))) {
+    return CommandResult::Ignored;
+  }
   // Leg forms only check the legs' own marks (protocol.md §7.1 quirk).
   Player& p = ctx.player(index);
   bool any = false;
@@ -69,6 +79,7 @@ CommandResult apply_command(SimContext& ctx, int index, const BipedalDash& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const Turn& c) {
+  if (!finite(c.moment)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.body_done) return CommandResult::Ignored;
   const auto& sp = ctx.sp();
@@ -76,7 +87,7 @@ CommandResult apply_command(SimContext& ctx, int index, const Turn& c) {
   const double moment = std::clamp(c.moment, sp.minmoment, sp.maxmoment) * kDeg2Rad;
   const double r = detail::player_rand(ctx, p);
   const double noise = 1.0 + ctx.rng.uniform(-r, r);
-  const double turn = noise * moment / (1.0 + ctx.type_of(p).inertia_moment * p.vel.length());
+  const double turn = noise * moment / (1.0 + ctx.type_of(p).inertia_moment * detail::len(p.vel));
   p.body_next = normalize_rad(p.body * kDeg2Rad + turn) * kRad2Deg;
   ++p.counts.turn;
   p.body_done = true;
@@ -84,6 +95,7 @@ CommandResult apply_command(SimContext& ctx, int index, const Turn& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const Kick& c) {
+  if (!finite(c.power, c.dir)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.body_done) return CommandResult::Ignored;
   auto& s = ctx.state;
@@ -105,7 +117,7 @@ CommandResult apply_command(SimContext& ctx, int index, const Kick& c) {
   const double body = p.body * kDeg2Rad;
   const Vec2 rpos = s.ball.pos - p.pos;
   const double dir_diff = std::fabs(normalize_rad(detail::dir_rad(rpos) - body));
-  const double dist_ball = rpos.length() - t.player_size - sp.ball_size;
+  const double dist_ball = detail::len(rpos) - t.player_size - sp.ball_size;
   const double eff = power * t.kick_power_rate *
                      (1.0 - 0.25 * dir_diff / M_PI - 0.25 * dist_ball / t.kickable_margin);
   Vec2 accel = polar_rad(eff, body + dir);
@@ -117,12 +129,13 @@ CommandResult apply_command(SimContext& ctx, int index, const Kick& c) {
 
   s.ball_holder = kNoPlayer;
   s.ball.accel += accel;
-  if (ctx.referee) referee::on_kick(ctx, index, accel.length());
+  if (ctx.referee) referee::on_kick(ctx, index, detail::len(accel));
   ++p.counts.kick;
   return CommandResult::Done;
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const Tackle& c) {
+  if (!finite(c.dir)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.body_done) return CommandResult::Ignored;
   auto& s = ctx.state;
@@ -174,11 +187,12 @@ CommandResult apply_command(SimContext& ctx, int index, const Tackle& c) {
 
   s.ball_holder = kNoPlayer;
   s.ball.accel += accel;
-  if (ctx.referee) referee::on_tackle(ctx, index, accel.length(), foul);
+  if (ctx.referee) referee::on_tackle(ctx, index, detail::len(accel), foul);
   return CommandResult::Done;
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const Catch& c) {
+  if (!finite(c.dir)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.body_done) return CommandResult::Ignored;
   auto& s = ctx.state;
@@ -208,8 +222,8 @@ CommandResult apply_command(SimContext& ctx, int index, const Catch& c) {
   p.goalie_moves = 0;
   if (success) {
     Vec2 to_ball = s.ball.pos - p.pos;
-    const double mag = to_ball.length() - sp.ball_size - t.player_size;
-    to_ball = to_ball.with_length(mag);
+    const double mag = detail::len(to_ball) - sp.ball_size - t.player_size;
+    to_ball = detail::with_len(to_ball, mag);
     p.pos += to_ball;
     p.body_next = to_ball.dir_deg();
     p.vel = {};
@@ -237,6 +251,7 @@ CommandResult apply_command(SimContext& ctx, int index, const Catch& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const Move& c) {
+  if (!finite(c.x, c.y)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.body_done) return CommandResult::Ignored;
   auto& s = ctx.state;
@@ -272,6 +287,7 @@ CommandResult apply_command(SimContext& ctx, int index, const BodyCommand& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const TurnNeck& c) {
+  if (!finite(c.moment)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.neck_done) return CommandResult::Ignored;
   const auto& sp = ctx.sp();
@@ -293,6 +309,7 @@ CommandResult apply_command(SimContext& ctx, int index, const ChangeView& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const ChangeFocus& c) {
+  if (!finite(c.ddist, c.ddir)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   const double half = visible_angle_deg(p.view_width, ctx.sp().visible_angle) * 0.5;
   p.focus_dist = std::clamp(p.focus_dist + c.ddist, 0.0, 40.0);
@@ -302,6 +319,7 @@ CommandResult apply_command(SimContext& ctx, int index, const ChangeFocus& c) {
 }
 
 CommandResult apply_command(SimContext& ctx, int index, const PointTo& c) {
+  if (!finite(c.dist, c.dir)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
   if (p.arm_timer < ctx.sp().point_to_ban) return CommandResult::Ignored;
   p.arm_target = p.pos + Vec2::polar(c.dist, p.body + p.neck + c.dir);
