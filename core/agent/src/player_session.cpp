@@ -191,8 +191,9 @@ struct PlayerSession::Impl {
         }
         frozen = sb.tackle_expires > 0 || sb.foul_charged > 0;
         arm_movable = sb.arm_movable;
-        log.write(LogLevel::Debug, "sense", "sense_body width=%s see_expected=%d deadline=%+.1fms",
-                  std::string(view_width_name(sb.view_width)).c_str(), timing.see_expected() ? 1 : 0,
+        const std::string_view width = view_width_name(sb.view_width);  // no allocation per cycle
+        log.write(LogLevel::Debug, "sense", "sense_body width=%.*s see_expected=%d deadline=%+.1fms",
+                  static_cast<int>(width.size()), width.data(), timing.see_expected() ? 1 : 0,
                   timing.deadline_ms() ? *timing.deadline_ms() - t : -1.0);
         break;
       }
