@@ -190,3 +190,13 @@ TEST(DecisionTiming, SwitchingToSynchModeKeepsTheCounts) {
   EXPECT_EQ(t.decisions(), 2);
   EXPECT_EQ(t.missed(), 0);
 }
+
+TEST(DecisionTiming, SynchModeAnswerAfterTheServersPatienceIsLate) {
+  TimingConfig c;
+  c.synch_mode = true;
+  DecisionTiming t(c);
+  t.on_sense_body(1, ViewWidth::Normal, 0.0);
+  ASSERT_TRUE(t.on_think(60.0));
+  t.on_decided(60.0 + 1100.0, DecisionTrigger::Think);
+  EXPECT_EQ(t.late(), 1);
+}

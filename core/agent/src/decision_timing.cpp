@@ -58,6 +58,7 @@ void DecisionTiming::learn_see_delay(double delay_ms) {
 }
 
 bool DecisionTiming::on_think(double now_ms) {
+  think_at_ms_ = now_ms;
   if (!has_step_) {
     // (think) without a sense_body (e.g. right after connecting): still a step to answer.
     has_step_ = true;
@@ -82,7 +83,9 @@ void DecisionTiming::on_decided(double now_ms, DecisionTrigger /*trigger*/) {
   decided_ = true;
   ++decisions_;
   last_decision_time_ = time_;
-  if (!cfg_.synch_mode && now_ms - sense_at_ms_ > cfg_.simulator_step_ms - cfg_.late_margin_ms) ++late_;
+  if (cfg_.synch_mode ? now_ms - think_at_ms_ > cfg_.synch_late_ms
+                      : now_ms - sense_at_ms_ > cfg_.simulator_step_ms - cfg_.late_margin_ms)
+    ++late_;
 }
 
 }  // namespace fullback::agent

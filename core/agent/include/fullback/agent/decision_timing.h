@@ -20,6 +20,7 @@ struct TimingConfig {
   double max_see_wait_ms = 50;
   double no_see_wait_ms = 0;        ///< decide right away (after draining) when no see is due
   double late_margin_ms = 15;       ///< a decision later than step - margin after sense_body is late
+  double synch_late_ms = 1000;      ///< synch mode: the server stops waiting after 1250 ms
 };
 
 /// Why a decision was (or is to be) taken.
@@ -72,6 +73,7 @@ class DecisionTiming {
   int time_ = -1;
   int last_decision_time_ = -1;
   double sense_at_ms_ = 0;
+  double think_at_ms_ = 0;
   ViewWidth width_ = ViewWidth::Normal;
   int steps_since_see_ = 0;
   bool see_anchored_ = false;   ///< a see was observed, so the counter phase is known
