@@ -199,4 +199,5 @@ TEST(DecisionTiming, SynchModeAnswerAfterTheServersPatienceIsLate) {
   ASSERT_TRUE(t.on_think(60.0));
   t.on_decided(60.0 + 1100.0, DecisionTrigger::Think);
   EXPECT_EQ(t.late(), 1);
+  EXPECT_DOUBLE_EQ(t.last_decision_delay_ms(), 1100.0);
 }

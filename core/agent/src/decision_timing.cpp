@@ -83,9 +83,8 @@ void DecisionTiming::on_decided(double now_ms, DecisionTrigger /*trigger*/) {
   decided_ = true;
   ++decisions_;
   last_decision_time_ = time_;
-  if (cfg_.synch_mode ? now_ms - think_at_ms_ > cfg_.synch_late_ms
-                      : now_ms - sense_at_ms_ > cfg_.simulator_step_ms - cfg_.late_margin_ms)
-    ++late_;
+  last_delay_ms_ = now_ms - (cfg_.synch_mode ? think_at_ms_ : sense_at_ms_);
+  if (last_delay_ms_ > (cfg_.synch_mode ? cfg_.synch_late_ms : cfg_.simulator_step_ms - cfg_.late_margin_ms)) ++late_;
 }
 
 }  // namespace fullback::agent

@@ -297,7 +297,11 @@ struct PlayerSession::Impl {
     tracker.on_sent(cmds);
     sent_since_sense = cmds;
     const double end = now_ms();
+    const int late_before = timing.late();
     timing.on_decided(end, trigger);
+    if (timing.late() > late_before)
+      log.write(LogLevel::Warn, "timing", "late decision: sent %.1f ms after its %s (decision took %.2f ms)",
+                timing.last_decision_delay_ms(), synch ? "think" : "sense_body", end - start);
     log.write(LogLevel::Debug, "decide", "%s %.2fms: %.*s",
               trigger == DecisionTrigger::Think ? "think" : trigger == DecisionTrigger::See ? "see" : "deadline",
               end - start, static_cast<int>(text.size()), text.data());

@@ -58,6 +58,8 @@ class DecisionTiming {
   double see_wait_ms() const { return see_wait_ms_; }
   int current_time() const { return time_; }
 
+  /// How long after its sense_body (normal mode) or (think) (synch mode) the last decision came.
+  double last_decision_delay_ms() const { return last_delay_ms_; }
   int decisions() const { return decisions_; }
   int missed() const { return missed_; }          ///< steps without a decision, skipped cycles
   int late() const { return late_; }              ///< decisions too late for the step
@@ -74,6 +76,7 @@ class DecisionTiming {
   int last_decision_time_ = -1;
   double sense_at_ms_ = 0;
   double think_at_ms_ = 0;
+  double last_delay_ms_ = 0;
   ViewWidth width_ = ViewWidth::Normal;
   int steps_since_see_ = 0;
   bool see_anchored_ = false;   ///< a see was observed, so the counter phase is known
