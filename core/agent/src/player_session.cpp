@@ -59,8 +59,11 @@ struct PlayerSession::Impl {
 
   Impl(const PlayerOptions& o, DecisionMaker& d) : opt(o), dm(d) {}
 
+  /// True when a console message of this level is shown; check it before building the text.
+  bool shows(LogLevel level) const { return level <= opt.log_level; }
+
   void console(LogLevel level, const char* fmt, const std::string& a) const {
-    if (level > opt.log_level) return;
+    if (!shows(level)) return;
     std::fprintf(stderr, "fullback-player %s %s: ", opt.team.c_str(), unum > 0 ? std::to_string(unum).c_str() : "?");
     std::fprintf(stderr, fmt, a.c_str());
     std::fputc('\n', stderr);
@@ -183,11 +186,12 @@ struct PlayerSession::Impl {
         timing.on_sense_body(sb.time, sb.view_width, t);
         if (timing.missed() > missed_before) {
           log.write(LogLevel::Warn, "timing", "missed %d cycle(s)", timing.missed() - missed_before);
-          console(LogLevel::Info, "%s", "missed a cycle before " + std::to_string(sb.time));
+          if (shows(LogLevel::Info)) console(LogLevel::Info, "%s", "missed a cycle before " + std::to_string(sb.time));
         }
         if (const int lost = tracker.on_sense_body(counts_of(sb)); lost > 0) {
           log.write(LogLevel::Warn, "command", "%d command(s) lost (server counters behind)", lost);
-          console(LogLevel::Info, "%s", std::to_string(lost) + " command(s) lost at " + std::to_string(sb.time));
+          if (shows(LogLevel::Info))
+            console(LogLevel::Info, "%s", std::to_string(lost) + " command(s) lost at " + std::to_string(sb.time));
         }
         frozen = sb.tackle_expires > 0 || sb.foul_charged > 0;
         arm_movable = sb.arm_movable;
@@ -233,18 +237,18 @@ struct PlayerSession::Impl {
       case MessageType::Error:
         ++summary.errors;
         log.text(LogLevel::Warn, "server", msg);
-        console(LogLevel::Warn, "%s", "server replied " + std::string(msg));
+        if (shows(LogLevel::Warn)) console(LogLevel::Warn, "%s", "server replied " + std::string(msg));
         break;
       case MessageType::Warning:
         log.text(LogLevel::Info, "server", msg);
-        console(LogLevel::Info, "%s", "server replied " + std::string(msg));
+        if (shows(LogLevel::Info)) console(LogLevel::Info, "%s", "server replied " + std::string(msg));
         break;
       case MessageType::Malformed:
       case MessageType::Unknown:
         ++summary.parse_failures;
-        log.write(LogLevel::Warn, "parse", "%s", std::string(decoder.last_error()).c_str());
+        log.write(LogLevel::Warn, "parse", "%.*s", static_cast<int>(decoder.last_error().size()), decoder.last_error().data());
         log.text(LogLevel::Warn, "parse", msg);
-        console(LogLevel::Info, "%s", "could not parse a message: " + std::string(decoder.last_error()));
+        if (shows(LogLevel::Info)) console(LogLevel::Info, "%s", "could not parse a message: " + std::string(decoder.last_error()));
         break;
       default:
         log.text(LogLevel::Debug, "recv", msg, 120);
