@@ -52,6 +52,7 @@ struct PlayerSession::Impl {
   int arm_movable = 0;
   int stopped = 0;              // steps at the same cycle number, for the log stamp
   int last_time = -1;
+  double last_sense_at = 0;
   DecisionTrigger pending = DecisionTrigger::None;
   CommandSet sent_since_sense;  // what the world model dead-reckons with
   std::array<char, 8192> rx{};
@@ -185,7 +186,9 @@ struct PlayerSession::Impl {
         sent_since_sense.clear();
         timing.on_sense_body(sb.time, sb.view_width, t);
         if (timing.missed() > missed_before) {
-          log.write(LogLevel::Warn, "timing", "missed %d cycle(s)", timing.missed() - missed_before);
+          // The gap tells a server burst (two steps back to back) from a stall on our side.
+          log.write(LogLevel::Warn, "timing", "missed %d cycle(s): the previous sense_body came %.1f ms before",
+                    timing.missed() - missed_before, t - last_sense_at);
           if (shows(LogLevel::Info)) console(LogLevel::Info, "%s", "missed a cycle before " + std::to_string(sb.time));
         }
         if (const int lost = tracker.on_sense_body(counts_of(sb)); lost > 0) {
@@ -193,6 +196,7 @@ struct PlayerSession::Impl {
           if (shows(LogLevel::Info))
             console(LogLevel::Info, "%s", std::to_string(lost) + " command(s) lost at " + std::to_string(sb.time));
         }
+        last_sense_at = t;
         frozen = sb.tackle_expires > 0 || sb.foul_charged > 0;
         arm_movable = sb.arm_movable;
         const std::string_view width = view_width_name(sb.view_width);  // no allocation per cycle
