@@ -20,6 +20,7 @@ struct TimingConfig {
   double max_see_wait_ms = 50;
   double no_see_wait_ms = 0;        ///< decide right away (after draining) when no see is due
   double late_margin_ms = 15;       ///< a decision later than step - margin after sense_body is late
+  double synch_late_ms = 1000;      ///< synch mode: the server stops waiting after 1250 ms
 };
 
 /// Why a decision was (or is to be) taken.
@@ -28,6 +29,11 @@ enum class DecisionTrigger : unsigned char { None, Think, See, Deadline };
 class DecisionTiming {
  public:
   explicit DecisionTiming(const TimingConfig& cfg = {});
+
+  /// Switches the mode, keeping the counts (e.g. a (think) after a reconnect, which resends
+  /// no server_param, shows the server runs in synch mode).
+  void set_synch_mode(bool synch) { cfg_.synch_mode = synch; }
+  bool synch_mode() const { return cfg_.synch_mode; }
 
   /// A sense_body started a new simulation step (each sense_body is a step, also when the
   /// cycle number is frozen in stoppages). `width` is the view width the message reports.
@@ -52,6 +58,8 @@ class DecisionTiming {
   double see_wait_ms() const { return see_wait_ms_; }
   int current_time() const { return time_; }
 
+  /// How long after its sense_body (normal mode) or (think) (synch mode) the last decision came.
+  double last_decision_delay_ms() const { return last_delay_ms_; }
   int decisions() const { return decisions_; }
   int missed() const { return missed_; }          ///< steps without a decision, skipped cycles
   int late() const { return late_; }              ///< decisions too late for the step
@@ -67,6 +75,8 @@ class DecisionTiming {
   int time_ = -1;
   int last_decision_time_ = -1;
   double sense_at_ms_ = 0;
+  double think_at_ms_ = 0;
+  double last_delay_ms_ = 0;
   ViewWidth width_ = ViewWidth::Normal;
   int steps_since_see_ = 0;
   bool see_anchored_ = false;   ///< a see was observed, so the counter phase is known
