@@ -9,12 +9,9 @@ add_library(fullback_plugin_host STATIC
 )
 add_library(Fullback::plugin_host ALIAS fullback_plugin_host)
 target_include_directories(fullback_plugin_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# DecisionMaker: link the agent module when it has a target, else use its contract header.
-if(TARGET fullback_agent)
-  target_link_libraries(fullback_plugin_host PUBLIC fullback_agent)
-else()
-  target_include_directories(fullback_plugin_host PUBLIC ${PROJECT_SOURCE_DIR}/core/agent/include)
-endif()
+# Only the DecisionMaker contract header of core/agent is needed (not its runtime), so the
+# plugin host, its tests and the tools stay free of the protocol, world and session code.
+target_include_directories(fullback_plugin_host PUBLIC ${PROJECT_SOURCE_DIR}/core/agent/include)
 target_link_libraries(fullback_plugin_host
   PUBLIC fullback_sdk
   PRIVATE fullback_warnings Boost::headers tomlplusplus::tomlplusplus)
