@@ -66,3 +66,13 @@ if(NOT FULLBACK_SANITIZE)
     COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-template.sh ${CMAKE_BINARY_DIR} ${CMAKE_GENERATOR})
   set_tests_properties(plugin_template_out_of_tree PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
 endif()
+
+# fullback-plugin info prints the descriptor, and names the stage of a load error.
+add_test(NAME fullback_plugin_info
+  COMMAND fullback-plugin info starter_kick --plugin-path ${FULLBACK_PLUGIN_OUTPUT_DIR})
+set_tests_properties(fullback_plugin_info PROPERTIES
+  PASS_REGULAR_EXPRESSION "name:       starter_kick\nkind:       kick\nsdk:        [0-9]+\\.[0-9]+\\.[0-9]+.*shoot_dist \\(double, default 25\\)")
+add_test(NAME fullback_plugin_info_error
+  COMMAND fullback-plugin info ${FIXTURE_DIR}/fullback-kick-bad_size.so)
+set_tests_properties(fullback_plugin_info_error PROPERTIES
+  PASS_REGULAR_EXPRESSION "fullback-kick-bad_size.so: descriptor is 12 bytes.*\\[descriptor_size\\]")
