@@ -20,7 +20,8 @@ using testing::UdpTestClient;
 
 ServerConfig make_config(std::vector<const char*> extra) {
   std::vector<const char*> args = {"server::port=0", "server::coach_port=0", "server::olcoach_port=0",
-                                   "server::game_logging=false", "player::random_seed=42", "--seed", "1",
+                                   "server::game_logging=false", "server::text_logging=false",
+                                   "player::random_seed=42", "--seed", "1",
                                    "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   std::string error;
@@ -85,7 +86,20 @@ TEST(ServerLoopback, PlayerInitReplySequence) {
     auto m = c.recv(2000);
     ASSERT_TRUE(m) << "missing reply " << i;
     EXPECT_EQ(testing::shape(*m), testing::shape(expected[i])) << *m;
-    if (i == 0 || i == 2 || i == 3 || i == 21) { EXPECT_EQ(*m, expected[i]); }
+    // Everything but the port numbers is identical, including the 17 random player types
+    // (player::random_seed=42).
+    if (i == 1) {
+      auto without_ports = [](std::string s) {
+        for (const char* key : {"(coach_port ", "(olcoach_port ", "(port "}) {
+          const auto b = s.find(key);
+          if (b != std::string::npos) s.erase(b, s.find(')', b) - b);
+        }
+        return s;
+      };
+      EXPECT_EQ(without_ports(*m), without_ports(expected[i]));
+    } else {
+      EXPECT_EQ(*m, expected[i]);
+    }
   }
   EXPECT_NE(c.dedicated_port(), 0);
   EXPECT_NE(c.dedicated_port(), port);
@@ -230,12 +244,29 @@ TEST(ServerLoopback, SynchModeCyclesHearAndResult) {
   Stats a, b, r;
   std::thread ta(play, "(init TeamA (version 19))", std::ref(a), 1000, true);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // An online coach with eye on: see_global every cycle, (think) to answer with (done).
+  int coach_think = 0, coach_see = 0, coach_heard = 0;
+  std::thread tc([&] {
+    UdpTestClient c(rs.server().coach_port());
+    c.send("(init TeamA (version 19))");
+    if (c.recv(3000).value_or("") != "(init l ok)") return;
+    c.send("(eye on)");
+    while (auto m = c.recv(3000)) {
+      if (*m == "(think)") { ++coach_think; c.send("(done)"); }
+      if (m->rfind("(see_global", 0) == 0) ++coach_see;
+      if (m->find("(p \"TeamA\" 1) \"hi\")") != std::string::npos) ++coach_heard;
+    }
+  });
   std::thread tb(play, "(init TeamA (version 19))", std::ref(b), 1000, false);
   std::thread tr(play, "(init TeamB (version 18))", std::ref(r), 15, false);
   ta.join();
   tb.join();
   tr.join();
+  tc.join();
   rs.join();
+  EXPECT_GT(coach_think, 10);
+  EXPECT_GE(coach_see, coach_think);
+  EXPECT_GT(coach_heard, 5);
   EXPECT_TRUE(rs.done());
   const MatchResult& res = rs.server().result();
   EXPECT_EQ(res.end_reason, "max_cycles");
@@ -350,9 +381,18 @@ TEST(ServerLoopback, NormalModeTimingByeAndReconnect) {
     }
     last = *m;
   }
-  EXPECT_GE(sense, 7);
-  EXPECT_LE(sense, 12);
+  EXPECT_GE(sense, 5);   // ~10 at 100 ms; loose bounds for loaded CI machines and sanitizers
+  EXPECT_LE(sense, 13);
   EXPECT_GE(see, sense / 2 - 1);
+  // Garbage on the shared and the dedicated port neither crashes the server nor stops it.
+  {
+    UdpTestClient junk(port);
+    for (const char* g : {"", "(", ")))", "(init", "(init \"x\"", "(reconnect ProtoL abc)", "\xff\xfe"}) {
+      junk.send_shared(g);
+      c.send(g);
+    }
+    while (junk.recv(50)) {}
+  }
   // bye: nothing more arrives, not even for a later command (protocol/v19_bye.txt).
   c.send("(bye)");
   while (c.recv(150)) {}
