@@ -90,3 +90,28 @@ TEST(Determinism, CopyContinuesIdentically) {
 
 }  // namespace
 }  // namespace fullback::sim::test
+
+namespace fullback::sim::test {
+namespace {
+
+TEST(PlayerTypeAssignment, FirstKickOffGivesDistinctTypesGoalieFirst) {
+  GameParams gp;
+  gp.player.random_seed = 42;
+  generate_player_types(gp, 0);
+  Simulator sim(gp, SimulatorOptions{1, true});
+  sim.add_player(Side::Left, 1, true);
+  sim.add_player(Side::Left, 2);
+  sim.add_player(Side::Left, 3);
+  sim.add_player(Side::Right, 5);
+  ASSERT_TRUE(sim.change_player_type(Side::Left, 3, 1));  // explicitly substituted: keeps type 1
+  sim.kick_off();
+  const MatchState& s = sim.state();
+  EXPECT_EQ(s.player(Side::Left, 1).type, 0);
+  EXPECT_EQ(s.player(Side::Left, 2).type, 2);
+  EXPECT_EQ(s.player(Side::Left, 3).type, 1);
+  EXPECT_EQ(s.player(Side::Right, 5).type, 0);
+  EXPECT_EQ(s.play_mode, PlayMode::KickOff_l);
+}
+
+}  // namespace
+}  // namespace fullback::sim::test

@@ -165,11 +165,14 @@ void Simulator::kick_off() {
           }
         }
       };
-      for (Player& p : state_.players) {
-        if (p.enabled && p.side == side && p.goalie) assign(p);
+      for (const Player& p : state_.players) {
+        if (p.enabled && p.side == side && p.substituted && p.type < kMaxPlayerTypes) used[p.type] = true;
       }
       for (Player& p : state_.players) {
-        if (p.enabled && p.side == side && !p.goalie) assign(p);
+        if (p.enabled && p.side == side && p.goalie && !p.substituted) assign(p);
+      }
+      for (Player& p : state_.players) {
+        if (p.enabled && p.side == side && !p.goalie && !p.substituted) assign(p);
       }
     }
   }
@@ -213,13 +216,18 @@ void Simulator::recover() {
 
 bool Simulator::change_player_type(Side side, int unum, int type) {
   if (side == Side::Neutral || unum < 1 || unum > kTeamSize || type < 0 || type >= params_->type_count) return false;
+  // A substitution: the new type with fresh stamina and hearing, cards cleared.
   Player& p = state_.player(side, unum);
   p.type = type;
+  p.substituted = true;
   const auto& sp = params_->server;
   p.stamina = sp.stamina_max;
-  p.recovery = sp.recover_init;
+  p.recovery = 1.0;
   p.effort = params_->type(type).effort_max;
   p.capacity = sp.stamina_capacity;
+  p.hear_capacity_our = p.hear_capacity_opp = sp.hear_max;
+  p.card = Card::None;
+  p.yellow_cards = 0;
   return true;
 }
 

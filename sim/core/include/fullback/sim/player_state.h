@@ -27,6 +27,7 @@ struct Player {
   bool enabled = false;     ///< connected and not sent off
   bool goalie = false;
   int type = 0;             ///< heterogeneous type id
+  bool substituted = false; ///< type set explicitly (keeps it at the first kick-off)
 
   Vec2 pos;
   Vec2 vel;
