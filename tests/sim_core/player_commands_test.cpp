@@ -112,6 +112,16 @@ TEST_F(CommandsTest, ChangeFocusIsClippedToTheViewCone) {
   EXPECT_EQ(l1().counts.change_focus, 1);
 }
 
+TEST_F(CommandsTest, LowQualityIsRefusedWithSynchSee) {
+  EXPECT_EQ(sim.change_view(Side::Left, 1, ChangeView{ViewWidth::Wide, ViewQuality::Low}), CommandResult::Ignored);
+  EXPECT_EQ(l1().view_width, ViewWidth::Normal);
+  EXPECT_EQ(l1().counts.change_view, 0);
+  sim.mutable_state().player(Side::Left, 1).synch_see = false;  // an old client
+  EXPECT_EQ(sim.change_view(Side::Left, 1, ChangeView{ViewWidth::Wide, ViewQuality::Low}), CommandResult::Done);
+  EXPECT_EQ(l1().view_quality, ViewQuality::Low);
+  EXPECT_EQ(l1().visible_angle(), 180.0);
+}
+
 TEST_F(CommandsTest, KickIsRefusedBeforeKickOff) {
   sim.change_mode(PlayMode::BeforeKickOff);
   sim.move_ball({0.6, 0.0});

@@ -300,10 +300,18 @@ CommandResult apply_command(SimContext& ctx, int index, const TurnNeck& c) {
 
 CommandResult apply_command(SimContext& ctx, int index, const ChangeView& c) {
   Player& p = ctx.player(index);
-  p.view_width = c.width;
-  if (c.quality) p.view_quality = *c.quality;
-  const double half = visible_angle_deg(p.view_width, ctx.sp().visible_angle) * 0.5;
-  p.focus_dir = std::clamp(p.focus_dir, -half, half);
+  if (c.quality) {
+    // (change_view W Q): low quality is refused with synch see; the focus is not re-clipped.
+    if (p.synch_see && *c.quality != ViewQuality::High) return CommandResult::Ignored;
+    p.view_width = c.width;
+    p.view_quality = *c.quality;
+  } else {
+    // (change_view W): high quality, focus direction clipped to the new half angle.
+    p.view_width = c.width;
+    p.view_quality = ViewQuality::High;
+    const double half = p.visible_angle(ctx.sp().visible_angle) * 0.5;
+    p.focus_dir = std::clamp(p.focus_dir, -half, half);
+  }
   ++p.counts.change_view;
   return CommandResult::Done;
 }
@@ -311,7 +319,7 @@ CommandResult apply_command(SimContext& ctx, int index, const ChangeView& c) {
 CommandResult apply_command(SimContext& ctx, int index, const ChangeFocus& c) {
   if (!finite(c.ddist, c.ddir)) return CommandResult::Ignored;
   Player& p = ctx.player(index);
-  const double half = visible_angle_deg(p.view_width, ctx.sp().visible_angle) * 0.5;
+  const double half = p.visible_angle(ctx.sp().visible_angle) * 0.5;
   p.focus_dist = std::clamp(p.focus_dist + c.ddist, 0.0, 40.0);
   p.focus_dir = std::clamp(normalize_deg(p.focus_dir + c.ddir), -half, half);
   ++p.counts.change_focus;

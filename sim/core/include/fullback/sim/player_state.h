@@ -44,6 +44,12 @@ struct Player {
 
   ViewWidth view_width = ViewWidth::Normal;
   ViewQuality view_quality = ViewQuality::High;
+  bool synch_see = true;    ///< synchronous vision (automatic for protocol >= 18); the server sets it
+  /// Visible angle in degrees: 60/120/180 with synch see, 45/90/180 otherwise.
+  double visible_angle(double visible_angle_param = 90.0) const {
+    if (synch_see) return visible_angle_deg(view_width, visible_angle_param);
+    return view_width == ViewWidth::Narrow ? visible_angle_param / 2 : view_width == ViewWidth::Normal ? visible_angle_param : visible_angle_param * 2;
+  }
   double focus_dist = 0;    ///< v18 focus point, relative to the head
   double focus_dir = 0;
 
