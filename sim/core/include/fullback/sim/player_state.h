@@ -62,8 +62,8 @@ struct Player {
   bool body_done = false;   ///< a body command was accepted this cycle (§5.4)
   bool neck_done = false;   ///< a turn_neck was accepted this cycle
 
-  int kick_cycles = -1;     ///< 1 at a kick, -1 per step; >= 0: the `k` flag (kicked())
-  int dash_cycles = -1;     ///< 1 at a dash, -1 per step; >= 0: dashed this or last cycle
+  int kick_cycles = 0;      ///< 1 at a kick, -1 per step down to -1; >= 0: the `k` flag (kicked())
+  int dash_cycles = 0;      ///< 1 at a dash, -1 per step down to -1; >= 0: dashed this or last cycle
   int tackle_cycles = 0;    ///< > 0: frozen after a tackle, `t` flag
   int foul_cycles = 0;      ///< > 0: frozen after being foul-charged, `f` flag
   int catch_ban = 0;        ///< goalie: steps until the next catch is allowed
