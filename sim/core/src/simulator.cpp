@@ -200,10 +200,9 @@ void Simulator::move_player(Side side, int unum, Vec2 pos, std::optional<double>
   }
   Player& p = state_.player(side, unum);
   p.pos = pos;
-  if (body) {
-    const double b = std::clamp(*body, params_->server.minmoment, params_->server.maxmoment);
-    p.body = p.body_next = b;
-  }
+  // rcssserver places the player with the given or the committed body: a pending turn is dropped.
+  const double b = body ? std::clamp(*body, params_->server.minmoment, params_->server.maxmoment) : p.body;
+  p.body = p.body_next = b;
   if (vel) p.vel = *vel;
   FULLBACK_SIM_CONTEXT;
   resolve_collisions(ctx);
