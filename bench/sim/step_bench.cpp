@@ -25,6 +25,20 @@ void BM_CommandsAndStep(benchmark::State& state) {
 }
 BENCHMARK(BM_CommandsAndStep);
 
+// A more typical picture: one chaser per team, the others keep their shape.
+void BM_CommandsAndStepSpread(benchmark::State& state) {
+  Simulator sim = t::make_scripted_match(3, true, 0);
+  for (auto _ : state) {
+    t::keep_playing(sim);
+    t::command_scripted_players(sim, false);
+    sim.step();
+    sim.clear_messages();
+    benchmark::DoNotOptimize(sim.state().ball.pos);
+  }
+  state.counters["goals"] = sim.state().score[0] + sim.state().score[1];
+}
+BENCHMARK(BM_CommandsAndStepSpread);
+
 // The step alone, with the same commands re-issued on a pre-made copy outside the timing.
 void BM_StepOnly(benchmark::State& state) {
   Simulator sim = t::make_scripted_match(3, true, 0);

@@ -1,6 +1,7 @@
 #include "scripted_match.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <fullback/sdk/geom/angle.h>
@@ -31,9 +32,16 @@ Simulator make_scripted_match(std::uint64_t seed, bool with_types, int half_time
   return sim;
 }
 
-void command_scripted_players(Simulator& sim) {
+void command_scripted_players(Simulator& sim, bool everyone_chases) {
   const MatchState& s = sim.state();
   const GameParams& gp = sim.params();
+  std::array<int, 2> chaser{-1, -1};
+  for (int i = 0; i < kPlayerSlots; ++i) {
+    const Player& p = s.players[i];
+    if (!p.enabled || p.goalie) continue;
+    int& c = chaser[p.side == Side::Left ? 0 : 1];
+    if (c < 0 || p.pos.dist2(s.ball.pos) < s.players[c].pos.dist2(s.ball.pos)) c = i;
+  }
   for (int i = 0; i < kPlayerSlots; ++i) {
     const Player& p = s.players[i];
     if (!p.enabled) continue;
@@ -47,7 +55,12 @@ void command_scripted_players(Simulator& sim) {
       c.body = Kick{60.0 + (i % 4) * 10.0, dir};
     } else {
       Vec2 target = s.ball.pos;
-      if (p.goalie) target = {-48.0 * sign, std::clamp(s.ball.pos.y * 0.2, -6.0, 6.0)};
+      if (p.goalie) {
+        target = {-48.0 * sign, std::clamp(s.ball.pos.y * 0.2, -6.0, 6.0)};
+      } else if (!everyone_chases && i != chaser[0] && i != chaser[1]) {
+        const double* home = kShape[p.unum - 1];
+        target = {home[0] * sign + s.ball.pos.x * 0.5, home[1] * sign * 0.8 + s.ball.pos.y * 0.3};
+      }
       const Vec2 d = target - p.pos;
       const double diff = normalize_deg(d.dir_deg() - p.body);
       if (d.length() < 0.5) {

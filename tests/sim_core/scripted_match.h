@@ -14,8 +14,9 @@ namespace fullback::sim::test {
 Simulator make_scripted_match(std::uint64_t seed, bool with_types = true, int half_time_s = 300);
 
 /// Gives every enabled player its commands for this cycle (one body command, sometimes a
-/// turn_neck), as a client would between two steps.
-void command_scripted_players(Simulator& sim);
+/// turn_neck), as a client would between two steps. everyone_chases = false: only the nearest
+/// player of each team chases the ball, the others keep a shape shifted with the ball.
+void command_scripted_players(Simulator& sim, bool everyone_chases = true);
 
 /// Kicks off again after half time or a goal-less pause, so long runs keep playing.
 void keep_playing(Simulator& sim);
