@@ -27,6 +27,7 @@ struct Player {
   bool enabled = false;     ///< connected and not sent off
   bool goalie = false;
   int type = 0;             ///< heterogeneous type id
+  bool substituted = false; ///< type set explicitly (keeps it at the first kick-off)
 
   Vec2 pos;
   Vec2 vel;
@@ -43,6 +44,12 @@ struct Player {
 
   ViewWidth view_width = ViewWidth::Normal;
   ViewQuality view_quality = ViewQuality::High;
+  bool synch_see = true;    ///< synchronous vision (automatic for protocol >= 18); the server sets it
+  /// Visible angle in degrees: 60/120/180 with synch see, 45/90/180 otherwise.
+  double visible_angle(double visible_angle_param = 90.0) const {
+    if (synch_see) return visible_angle_deg(view_width, visible_angle_param);
+    return view_width == ViewWidth::Narrow ? visible_angle_param / 2 : view_width == ViewWidth::Normal ? visible_angle_param : visible_angle_param * 2;
+  }
   double focus_dist = 0;    ///< v18 focus point, relative to the head
   double focus_dir = 0;
 
@@ -55,8 +62,8 @@ struct Player {
   bool body_done = false;   ///< a body command was accepted this cycle (§5.4)
   bool neck_done = false;   ///< a turn_neck was accepted this cycle
 
-  int kick_cycles = -1;     ///< 1 at a kick, -1 per step; >= 0: the `k` flag (kicked())
-  int dash_cycles = -1;     ///< 1 at a dash, -1 per step; >= 0: dashed this or last cycle
+  int kick_cycles = 0;      ///< 1 at a kick, -1 per step down to -1; >= 0: the `k` flag (kicked())
+  int dash_cycles = 0;      ///< 1 at a dash, -1 per step down to -1; >= 0: dashed this or last cycle
   int tackle_cycles = 0;    ///< > 0: frozen after a tackle, `t` flag
   int foul_cycles = 0;      ///< > 0: frozen after being foul-charged, `f` flag
   int catch_ban = 0;        ///< goalie: steps until the next catch is allowed
