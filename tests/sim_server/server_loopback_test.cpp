@@ -351,6 +351,10 @@ TEST(ServerLoopback, TrainerAndCoach) {
   EXPECT_EQ(*sg, "(see_global 0 ((g r) 52.5 0) ((g l) -52.5 0) ((b) 0 0 0 0) ((p \"ProtoL\" 1) -3 -37 0 0 0 0))");
   c.send("(say (freeform \"hi\"))");
   EXPECT_EQ(c.recv_until("(ok say", 2000).value_or(""), "(ok say)");
+  c.send("(team_graphic (0 0 \"8 8 1 1\" \". c None\"))");  // as recorded: too few lines
+  EXPECT_EQ(c.recv_until("(error", 2000).value_or(""), "(error invalid_xpm_data)");
+  c.send("(team_graphic (1 2 \"2 2 1 1\" \". c None\" \"..\" \"..\"))");
+  EXPECT_EQ(c.recv_until("(ok team_graphic", 2000).value_or(""), "(ok team_graphic 1 2)");
   c.send("(foo)");
   EXPECT_EQ(c.recv_until("(error", 2000).value_or(""), "(error unknown_command)");
 }

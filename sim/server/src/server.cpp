@@ -529,8 +529,19 @@ struct Server::Impl {
     std::size_t n = 0;
     const auto nul = d.find('\0');
     if (nul != std::string_view::npos) d = d.substr(0, nul);
-    if (!tokenize_sexp(d, t, 64, n) || n < 3 || t[0] != "(") { send_text(c, "(error illegal_command_form)"); return; }
     const int own = c.side == Side::Right ? 1 : 0;
+    // say and team_graphic carry long payloads: only their keyword is tokenised here.
+    std::size_t b = 0;
+    while (b < d.size() && d[b] == ' ') ++b;
+    const bool long_form = d.substr(b).starts_with("(say ") || d.substr(b).starts_with("(team_graphic ");
+    if (long_form) {
+      t[0] = "(";
+      t[1] = d.substr(b).starts_with("(say ") ? "say" : "team_graphic";
+      n = 3;
+    } else if (!tokenize_sexp(d, t, 64, n) || n < 3 || t[0] != "(") {
+      send_text(c, "(error illegal_command_form)");
+      return;
+    }
     const std::string_view kw = t[1];
     if (kw == "eye" && n == 4) {
       c.eye = t[2] == "on";
@@ -557,9 +568,7 @@ struct Server::Impl {
     } else if (kw == "change_player_type" && n >= 5) {
       coach_change_type(c, t[2], t[3]);
     } else if (kw == "team_graphic") {
-      out.clear();
-      out.put("(ok team_graphic)");
-      send(c, out);
+      coach_team_graphic(c, d);
     } else if (kw == "done") {
       c.waiting_done = false;
     } else if (kw == "bye") {
@@ -571,6 +580,33 @@ struct Server::Impl {
     } else {
       send_text(c, "(error unknown_command)");
     }
+  }
+
+  /// (team_graphic (X Y "xpm line" ...)): checks the XPM tile's header against its line count.
+  void coach_team_graphic(Client& c, std::string_view d) {
+    std::size_t p = d.find('(', d.find("team_graphic"));
+    int x = -1, y = -1;
+    if (p == std::string_view::npos || std::sscanf(std::string(d.substr(p + 1, 32)).c_str(), "%d %d", &x, &y) != 2) {
+      send_text(c, "(error illegal_command_form)");
+      return;
+    }
+    std::vector<std::string_view> lines;
+    for (std::size_t q = d.find('"', p); q != std::string_view::npos; q = d.find('"', q + 1)) {
+      const std::size_t e = d.find('"', q + 1);
+      if (e == std::string_view::npos) break;
+      lines.push_back(d.substr(q + 1, e - q - 1));
+      q = e;
+    }
+    int w = 0, h = 0, colors = 0, cpp = 0;
+    const bool header = !lines.empty() &&
+        std::sscanf(std::string(lines[0]).c_str(), "%d %d %d %d", &w, &h, &colors, &cpp) == 4;
+    if (!header || w <= 0 || h <= 0 || colors <= 0 || static_cast<int>(lines.size()) != 1 + colors + h) {
+      send_text(c, "(error invalid_xpm_data)");
+      return;
+    }
+    out.clear();
+    out.put("(ok team_graphic ").put_int(x).put(' ').put_int(y).put(')');
+    send(c, out);
   }
 
   void coach_change_type(Client& c, std::string_view unum_s, std::string_view type_s) {
