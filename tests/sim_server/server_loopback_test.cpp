@@ -351,6 +351,17 @@ TEST(ServerLoopback, TrainerAndCoach) {
   EXPECT_EQ(*sg, "(see_global 0 ((g r) 52.5 0) ((g l) -52.5 0) ((b) 0 0 0 0) ((p \"ProtoL\" 1) -3 -37 0 0 0 0))");
   c.send("(say (freeform \"hi\"))");
   EXPECT_EQ(c.recv_until("(ok say", 2000).value_or(""), "(ok say)");
+  // Delivered at the next cycle; without a declared clang range as a placeholder.
+  auto heard = p.recv_until("(hear", 2000);
+  ASSERT_TRUE(heard);
+  EXPECT_NE(heard->find(" online_coach_left (unsupported_clang))"), std::string::npos) << *heard;
+  p.send("(clang (ver 7 8))");
+  EXPECT_EQ(p.recv_until("(ok clang", 2000).value_or(""), "(ok clang (ver 7 8))");
+  EXPECT_EQ(c.recv_until("(clang", 2000).value_or(""), "(clang (ver (p \"ProtoL\" 1) 7 8))");
+  c.send("(say (freeform \"hi\"))");
+  heard = p.recv_until("(hear", 2000);
+  ASSERT_TRUE(heard);
+  EXPECT_NE(heard->find(" online_coach_left (freeform \"hi\"))"), std::string::npos) << *heard;
   c.send("(team_graphic (0 0 \"8 8 1 1\" \". c None\"))");  // as recorded: too few lines
   EXPECT_EQ(c.recv_until("(error", 2000).value_or(""), "(error invalid_xpm_data)");
   c.send("(team_graphic (1 2 \"2 2 1 1\" \". c None\" \"..\" \"..\"))");

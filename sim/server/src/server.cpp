@@ -54,6 +54,7 @@ struct Client {
   bool ear_partial[2] = {false, false};
   bool eye = false;
   bool ear = false;
+  int clang_min = 0, clang_max = 0;   ///< player's declared clang range
 };
 
 struct PendingSay {
@@ -465,6 +466,8 @@ struct Server::Impl {
           if (v.partial) c.ear_partial[which[k]] = v.on;
         }
       } else if constexpr (std::is_same_v<T, ClangVer>) {
+        c.clang_min = v.min;
+        c.clang_max = v.max;
         out.clear();
         out.put("(ok clang (ver ").put_int(v.min).put(' ').put_int(v.max).put("))");
         send(c, out);
@@ -563,7 +566,24 @@ struct Server::Impl {
       std::string_view payload = e > b ? d.substr(b, e - b) : std::string_view{};
       while (!payload.empty() && payload.front() == ' ') payload.remove_prefix(1);
       if (payload.empty() || payload.front() != '(') { send_text(c, "(error could_not_parse_say)"); return; }
-      coach_msgs.push_back({own, std::string(payload)});
+      const bool freeform = payload.starts_with("(freeform");
+      int deliver = result.steps + 1;  // counted in steps: time stands still outside play_on
+      if (st().play_mode == PlayMode::PlayOn) {
+        // In play_on: freeform only inside the periodic window, and every message waits clang_mess_delay.
+        const int since = st().time - play_on_since;
+        if (freeform && !(since > sp().freeform_wait_period && since % 600 < sp().freeform_send_period)) {
+          send_text(c, "(error cannot_say_freeform_while_playon)");
+          return;
+        }
+        deliver = result.steps + sp().clang_mess_delay;
+      }
+      if (freeform && freeform_count[own] >= sp().say_coach_cnt_max) {
+        send_text(c, "(error said_too_many_freeform_messages)");
+        return;
+      }
+      if (freeform) ++freeform_count[own];
+      const int version = payload.starts_with("(rule") || payload.starts_with("(del") ? 8 : 7;
+      coach_msgs.push_back({own, deliver, version, std::string(payload)});
       send_text(c, "(ok say)");
     } else if (kw == "change_player_type" && n >= 5) {
       coach_change_type(c, t[2], t[3]);
@@ -821,9 +841,13 @@ struct Server::Impl {
           send(c, out);
         }
         for (const auto& cm : coach_msgs) {
-          if (cm.team != (c.side == Side::Right ? 1 : 0)) continue;
+          if (cm.team != (c.side == Side::Right ? 1 : 0) || cm.deliver_at > result.steps) continue;
           out.clear();
-          out.put("(hear ").put_int(t).put(cm.team == 0 ? " online_coach_left " : " online_coach_right ").put(cm.text).put(')');
+          out.put("(hear ").put_int(t).put(cm.team == 0 ? " online_coach_left " : " online_coach_right ");
+          // A player that did not declare a clang range covering the message gets a placeholder.
+          if (c.clang_min <= cm.version && cm.version <= c.clang_max) out.put(cm.text);
+          else out.put("(unsupported_clang)");
+          out.put(')');
           send(c, out);
         }
         // Own messages are always echoed.
@@ -891,7 +915,7 @@ struct Server::Impl {
     }
     says.clear();
     trainer_says.clear();
-    coach_msgs.clear();
+    std::erase_if(coach_msgs, [this](const CoachMsg& m) { return m.deliver_at <= result.steps; });
   }
 
   std::mt19937& sim_rng() { return sim.rng().engine(); }
@@ -975,8 +999,16 @@ struct Server::Impl {
     result.end_reason = std::move(reason);
   }
 
+  void track_play_on() {
+    if (st().play_mode != last_mode) {
+      if (st().play_mode == PlayMode::PlayOn) play_on_since = st().time;
+      last_mode = st().play_mode;
+    }
+  }
+
   void step_and_send() {
     sim.step();
+    track_play_on();
     for (auto& cap : hear_cap)
       for (int& v : cap) v = std::min(sp().hear_max, v + sp().hear_inc);
     flush_referee();
@@ -1111,7 +1143,10 @@ struct Server::Impl {
 
   std::vector<PendingSay> says;
   std::vector<std::string> trainer_says;
-  struct CoachMsg { int team; std::string text; };
+  struct CoachMsg { int team; int deliver_at; int version; std::string text; };  // deliver_at: step count
+  int freeform_count[2] = {0, 0};
+  int play_on_since = 0;
+  PlayMode last_mode = PlayMode::BeforeKickOff;
   std::vector<CoachMsg> coach_msgs;
   std::vector<int> order;
 
