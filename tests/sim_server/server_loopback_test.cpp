@@ -435,3 +435,58 @@ TEST(ServerLoopback, NormalModeTimingByeAndReconnect) {
 
 }  // namespace
 }  // namespace fullback::sim::server
+
+namespace fullback::sim::server {
+namespace {
+
+TEST(ServerLoopback, HearingCapacityEarAndPartialMessages) {
+  // One listener, two opponents that both say something every cycle: per cycle the listener
+  // hears one opponent message in full; the other is dropped, or arrives as "(hear T opp)"
+  // once partial hearing for opponents is on (physics.md 11).
+  RunningServer rs(make_config({"server::synch_mode=true", "--max-cycles", "30"}));
+  const auto port = rs.server().player_port();
+  int full = 0, partial = 0, after_off = 0, cycles = 0;
+  std::atomic<bool> ready{false};
+  std::thread listener([&] {
+    UdpTestClient c(port);
+    c.send("(init Ears (version 19))");
+    if (!c.recv_until("(ok synch_see)", 3000)) return;
+    ready = true;
+    while (auto m = c.recv(1000)) {
+      if (*m == "(think)") {
+        ++cycles;
+        if (cycles == 8) c.send("(ear (on opp partial))(done)");
+        else if (cycles == 16) c.send("(ear (off opp))(done)");
+        else c.send("(done)");
+      } else if (m->rfind("(hear", 0) == 0 && m->find("referee") == std::string::npos) {
+        if (cycles > 17) ++after_off;
+        else if (m->find(" opp \"") != std::string::npos) ++full;
+        else if (m->find(" opp)") != std::string::npos) ++partial;
+      }
+    }
+  });
+  while (!ready) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  auto speaker = [&](const char* msg) {
+    UdpTestClient c(port);
+    c.send("(init Mouths (version 19))");
+    if (!c.recv_until("(ok synch_see)", 3000)) return;
+    while (auto m = c.recv(1000))
+      if (*m == "(think)") c.send(msg);
+  };
+  std::thread s1(speaker, "(say \"one\")(done)");
+  std::thread s2(speaker, "(say \"two\")(done)");
+  listener.join();
+  s1.join();
+  s2.join();
+  rs.join();
+  EXPECT_GE(cycles, 25);
+  // About one full message per cycle while both speak; partial ones only with partial on.
+  EXPECT_GE(full, 12);
+  EXPECT_LE(full, cycles);
+  EXPECT_GE(partial, 5);
+  EXPECT_LE(partial, 9);
+  EXPECT_EQ(after_off, 0);
+}
+
+}  // namespace
+}  // namespace fullback::sim::server
