@@ -1,2 +1,5 @@
 add_executable(sim_server_bench server_step_bench.cpp)
 target_link_libraries(sim_server_bench PRIVATE fullback_sim_server fullback_warnings)
+
+add_executable(sim_server_sensors_bench sensors_bench.cpp)
+target_link_libraries(sim_server_sensors_bench PRIVATE fullback_sim_server fullback_warnings benchmark::benchmark)
