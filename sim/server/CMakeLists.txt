@@ -1,4 +1,5 @@
 # fullback_sim_server: the networked rcssserver-19-compatible server on top of fullback_sim_core.
+find_package(ZLIB REQUIRED)  # (compression N), as rcssserver
 add_library(fullback_sim_server STATIC
   src/coach_view.cpp
   src/command_parser.cpp
@@ -14,5 +15,6 @@ add_library(Fullback::sim_server ALIAS fullback_sim_server)
 target_include_directories(fullback_sim_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fullback_sim_server
   PUBLIC fullback_sim_core fullback_sdk Boost::headers Threads::Threads
+  PRIVATE ZLIB::ZLIB
   PRIVATE fullback_warnings)
 target_compile_features(fullback_sim_server PUBLIC cxx_std_20)

@@ -1,3 +1,4 @@
+find_package(ZLIB REQUIRED)  # the compression test decodes server datagrams
 add_executable(sim_server_test
   command_parser_test.cpp
   game_log_test.cpp
@@ -7,7 +8,7 @@ add_executable(sim_server_test
   sensors_test.cpp
   server_loopback_test.cpp
 )
-target_link_libraries(sim_server_test PRIVATE fullback_sim_server fullback_warnings GTest::gtest_main)
+target_link_libraries(sim_server_test PRIVATE fullback_sim_server fullback_warnings GTest::gtest_main ZLIB::ZLIB)
 target_compile_definitions(sim_server_test PRIVATE
   FULLBACK_SIM_SERVER_DATA_DIR="${FULLBACK_TEST_DATA_DIR}/sim_server")
 gtest_discover_tests(sim_server_test DISCOVERY_TIMEOUT 30)

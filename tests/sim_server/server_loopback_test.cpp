@@ -490,3 +490,74 @@ TEST(ServerLoopback, HearingCapacityEarAndPartialMessages) {
 
 }  // namespace
 }  // namespace fullback::sim::server
+
+#include <zlib.h>
+
+namespace fullback::sim::server {
+namespace {
+
+std::string hex_to_bytes(const std::string& hex) {
+  std::string out;
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) out.push_back(static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16)));
+  return out;
+}
+
+/// Each server datagram is its own zlib stream.
+std::string inflate_one(const std::string& bytes) {
+  z_stream z{};
+  inflateInit(&z);
+  std::string out(65536, '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+  z.avail_in = static_cast<uInt>(bytes.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  inflate(&z, Z_SYNC_FLUSH);
+  out.resize(out.size() - z.avail_out);
+  inflateEnd(&z);
+  return out;
+}
+
+TEST(ServerLoopback, CompressionWithTheRecordedClientStream) {
+  RunningServer rs(make_config({}));
+  UdpTestClient c(rs.server().player_port());
+  c.send("(init ProtoL (version 19))");
+  ASSERT_TRUE(c.recv_until("(ok synch_see)", 2000));
+  c.send("(compression 1)");
+  ASSERT_EQ(c.recv_until("(ok compression", 2000).value_or(""), "(ok compression 1)");
+  // The client bytes rcssserver received in protocol/v19_compression.txt: a continuous zlib
+  // stream holding "(turn 30)" and then "(bye)".
+  std::vector<std::string> client_bytes;
+  {
+    std::ifstream f(std::string(FULLBACK_SIM_SERVER_DATA_DIR) + "/v19_compression.txt");
+    for (std::string line; std::getline(f, line);)
+      if (line.rfind("sendx ", 0) == 0) client_bytes.push_back(hex_to_bytes(line.substr(6)));
+  }
+  ASSERT_EQ(client_bytes.size(), 2u);
+  int compressed = 0;
+  bool turned = false;
+  bool sent_turn = false;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(3000);
+  while (std::chrono::steady_clock::now() < end && !turned) {
+    auto m = c.recv(500);
+    if (!m) continue;
+    ASSERT_GE(m->size(), 2u);
+    EXPECT_EQ(static_cast<unsigned char>((*m)[0]), 0x78);  // zlib header of each datagram
+    const std::string text = inflate_one(*m);
+    ASSERT_FALSE(text.empty());
+    EXPECT_EQ(text.back(), '\0');
+    ++compressed;
+    if (!sent_turn) { c.send_raw(client_bytes[0]); sent_turn = true; }
+    if (text.rfind("(sense_body", 0) == 0 && text.find("(turn 1)") != std::string::npos) turned = true;
+  }
+  EXPECT_GT(compressed, 2);
+  EXPECT_TRUE(turned);
+  c.send_raw(client_bytes[1]);  // (bye)
+  while (c.recv(150)) {}
+  c.send_raw(client_bytes[1]);
+  EXPECT_FALSE(c.recv(300).has_value());
+  rs.stop();
+  ASSERT_EQ(rs.server().result().disconnects.size(), 1u);
+}
+
+}  // namespace
+}  // namespace fullback::sim::server

@@ -31,6 +31,8 @@ class UdpTestClient {
   /// Sends to the dedicated port once known, else to the shared port.
   void send(std::string_view text, bool nul = true) { send_to(dedicated_ ? dedicated_ : port_, text, nul); }
   void send_shared(std::string_view text) { send_to(port_, text, true); }
+  /// Raw bytes, as they are (for compressed datagrams).
+  void send_raw(std::string_view bytes) { send_to(dedicated_ ? dedicated_ : port_, bytes, false); }
   void send_to(std::uint16_t port, std::string_view text, bool nul) {
     std::string d(text);
     if (nul) d.push_back('\0');

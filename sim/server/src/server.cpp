@@ -6,12 +6,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <random>
+
+#include <zlib.h>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/udp.hpp>
@@ -55,6 +58,8 @@ struct Client {
   bool eye = false;
   bool ear = false;
   int clang_min = 0, clang_max = 0;   ///< player's declared clang range
+  int compression = -1;               ///< zlib level after (compression N), -1 = off
+  std::unique_ptr<z_stream, void (*)(z_stream*)> inflater{nullptr, [](z_stream* z) { inflateEnd(z); delete z; }};
 };
 
 struct PendingSay {
@@ -124,7 +129,50 @@ struct Server::Impl {
     if (!c.alive) return;
     b.put_nul();
     boost::system::error_code ec;
-    c.sock.send_to(asio::buffer(b.data(), b.size()), c.peer, 0, ec);
+    if (c.compression < 0) {
+      c.sock.send_to(asio::buffer(b.data(), b.size()), c.peer, 0, ec);
+      return;
+    }
+    // Compressed: every datagram is its own zlib stream, sync-flushed, NUL included.
+    z_stream z{};
+    if (deflateInit(&z, c.compression) != Z_OK) return;
+    zbuf.resize(deflateBound(&z, b.size()) + 16);
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(b.data()));
+    z.avail_in = static_cast<uInt>(b.size());
+    z.next_out = reinterpret_cast<Bytef*>(zbuf.data());
+    z.avail_out = static_cast<uInt>(zbuf.size());
+    const int r = deflate(&z, Z_SYNC_FLUSH);
+    const std::size_t n = zbuf.size() - z.avail_out;
+    deflateEnd(&z);
+    if (r == Z_OK) c.sock.send_to(asio::buffer(zbuf.data(), n), c.peer, 0, ec);
+  }
+
+  /// (compression N): reply uncompressed, then compress both directions.
+  void enable_compression(Client& c, int level) {
+    if (level < 0 || level > 9) { send_text(c, "(error illegal_command_form)"); return; }
+    out.clear();
+    out.put("(ok compression ").put_int(level).put(')');
+    send(c, out);
+    if (!c.inflater) {
+      auto* z = new z_stream{};
+      if (inflateInit(z) != Z_OK) { delete z; return; }
+      c.inflater.reset(z);
+    }
+    c.compression = level;
+  }
+
+  /// The client's datagrams after (compression N) are one continuous zlib stream.
+  bool inflate_datagram(Client& c, std::string_view d, std::string_view& text) {
+    z_stream* z = c.inflater.get();
+    unzbuf.resize(kMaxDatagram * 4);
+    z->next_in = reinterpret_cast<Bytef*>(const_cast<char*>(d.data()));
+    z->avail_in = static_cast<uInt>(d.size());
+    z->next_out = reinterpret_cast<Bytef*>(unzbuf.data());
+    z->avail_out = static_cast<uInt>(unzbuf.size());
+    const int r = inflate(z, Z_SYNC_FLUSH);
+    if (r != Z_OK && r != Z_STREAM_END && r != Z_BUF_ERROR) return false;
+    text = std::string_view(unzbuf.data(), unzbuf.size() - z->avail_out);
+    return true;
   }
   void send_text(Client& c, std::string_view text) {
     out.clear();
@@ -397,6 +445,11 @@ struct Server::Impl {
 
   void on_client(Client& c, std::string_view d) {
     if (!c.alive) return;
+    if (c.compression >= 0 && c.inflater) {
+      std::string_view text;
+      if (!inflate_datagram(c, d, text)) return;  // a broken stream: ignored like garbage
+      d = text;
+    }
     if (c.kind == ClientKind::Player) on_player_message(c, d);
     else if (c.kind == ClientKind::Coach) on_coach_message(c, d);
     else on_trainer_message(c, d);
@@ -493,7 +546,7 @@ struct Server::Impl {
         c.extras.gaussian_see = true;
         send_text(c, "(ok gaussian_see)");
       } else if constexpr (std::is_same_v<T, CompressionReq>) {
-        send_text(c, "(warning compression_unsupported)");
+        enable_compression(c, v.level);
       } else if constexpr (std::is_same_v<T, DoneCmd>) {
         c.waiting_done = false;
       } else if constexpr (std::is_same_v<T, ByeCmd>) {
@@ -595,8 +648,10 @@ struct Server::Impl {
       c.alive = false;
       coach_connected[own] = false;
       coach_gone[own] = true;
-    } else if (kw == "compression") {
-      send_text(c, "(warning compression_unsupported)");
+    } else if (kw == "compression" && n == 4) {
+      int level = -1;
+      std::from_chars(t[2].data(), t[2].data() + t[2].size(), level);
+      enable_compression(c, level);
     } else {
       send_text(c, "(error unknown_command)");
     }
@@ -746,8 +801,10 @@ struct Server::Impl {
       broadcast_type_changes();
     } else if (kw == "done") {
       c.waiting_done = false;
-    } else if (kw == "compression") {
-      send_text(c, "(warning compression_unsupported)");
+    } else if (kw == "compression" && n == 4) {
+      int level = -1;
+      std::from_chars(t[2].data(), t[2].data() + t[2].size(), level);
+      enable_compression(c, level);
     } else {
       send_text(c, "(error unknown_command)");
     }
@@ -1126,6 +1183,7 @@ struct Server::Impl {
   std::vector<std::unique_ptr<Client>> clients;
   std::vector<pollfd> pfds;
   std::vector<char> recv_buf;
+  std::vector<char> zbuf, unzbuf;   // compression buffers, grown once
   TextBuffer out;
   ParsedDatagram parsed;
 
