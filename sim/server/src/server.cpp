@@ -6,12 +6,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <random>
+
+#include <zlib.h>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/udp.hpp>
@@ -54,6 +57,9 @@ struct Client {
   bool ear_partial[2] = {false, false};
   bool eye = false;
   bool ear = false;
+  int clang_min = 0, clang_max = 0;   ///< player's declared clang range
+  int compression = -1;               ///< zlib level after (compression N), -1 = off
+  std::unique_ptr<z_stream, void (*)(z_stream*)> inflater{nullptr, [](z_stream* z) { inflateEnd(z); delete z; }};
 };
 
 struct PendingSay {
@@ -123,7 +129,50 @@ struct Server::Impl {
     if (!c.alive) return;
     b.put_nul();
     boost::system::error_code ec;
-    c.sock.send_to(asio::buffer(b.data(), b.size()), c.peer, 0, ec);
+    if (c.compression < 0) {
+      c.sock.send_to(asio::buffer(b.data(), b.size()), c.peer, 0, ec);
+      return;
+    }
+    // Compressed: every datagram is its own zlib stream, sync-flushed, NUL included.
+    z_stream z{};
+    if (deflateInit(&z, c.compression) != Z_OK) return;
+    zbuf.resize(deflateBound(&z, b.size()) + 16);
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(b.data()));
+    z.avail_in = static_cast<uInt>(b.size());
+    z.next_out = reinterpret_cast<Bytef*>(zbuf.data());
+    z.avail_out = static_cast<uInt>(zbuf.size());
+    const int r = deflate(&z, Z_SYNC_FLUSH);
+    const std::size_t n = zbuf.size() - z.avail_out;
+    deflateEnd(&z);
+    if (r == Z_OK) c.sock.send_to(asio::buffer(zbuf.data(), n), c.peer, 0, ec);
+  }
+
+  /// (compression N): reply uncompressed, then compress both directions.
+  void enable_compression(Client& c, int level) {
+    if (level < 0 || level > 9) { send_text(c, "(error illegal_command_form)"); return; }
+    out.clear();
+    out.put("(ok compression ").put_int(level).put(')');
+    send(c, out);
+    if (!c.inflater) {
+      auto* z = new z_stream{};
+      if (inflateInit(z) != Z_OK) { delete z; return; }
+      c.inflater.reset(z);
+    }
+    c.compression = level;
+  }
+
+  /// The client's datagrams after (compression N) are one continuous zlib stream.
+  bool inflate_datagram(Client& c, std::string_view d, std::string_view& text) {
+    z_stream* z = c.inflater.get();
+    unzbuf.resize(kMaxDatagram * 4);
+    z->next_in = reinterpret_cast<Bytef*>(const_cast<char*>(d.data()));
+    z->avail_in = static_cast<uInt>(d.size());
+    z->next_out = reinterpret_cast<Bytef*>(unzbuf.data());
+    z->avail_out = static_cast<uInt>(unzbuf.size());
+    const int r = inflate(z, Z_SYNC_FLUSH);
+    if (r != Z_OK && r != Z_STREAM_END && r != Z_BUF_ERROR) return false;
+    text = std::string_view(unzbuf.data(), unzbuf.size() - z->avail_out);
+    return true;
   }
   void send_text(Client& c, std::string_view text) {
     out.clear();
@@ -396,6 +445,11 @@ struct Server::Impl {
 
   void on_client(Client& c, std::string_view d) {
     if (!c.alive) return;
+    if (c.compression >= 0 && c.inflater) {
+      std::string_view text;
+      if (!inflate_datagram(c, d, text)) return;  // a broken stream: ignored like garbage
+      d = text;
+    }
     if (c.kind == ClientKind::Player) on_player_message(c, d);
     else if (c.kind == ClientKind::Coach) on_coach_message(c, d);
     else on_trainer_message(c, d);
@@ -465,6 +519,8 @@ struct Server::Impl {
           if (v.partial) c.ear_partial[which[k]] = v.on;
         }
       } else if constexpr (std::is_same_v<T, ClangVer>) {
+        c.clang_min = v.min;
+        c.clang_max = v.max;
         out.clear();
         out.put("(ok clang (ver ").put_int(v.min).put(' ').put_int(v.max).put("))");
         send(c, out);
@@ -490,7 +546,7 @@ struct Server::Impl {
         c.extras.gaussian_see = true;
         send_text(c, "(ok gaussian_see)");
       } else if constexpr (std::is_same_v<T, CompressionReq>) {
-        send_text(c, "(warning compression_unsupported)");
+        enable_compression(c, v.level);
       } else if constexpr (std::is_same_v<T, DoneCmd>) {
         c.waiting_done = false;
       } else if constexpr (std::is_same_v<T, ByeCmd>) {
@@ -529,8 +585,19 @@ struct Server::Impl {
     std::size_t n = 0;
     const auto nul = d.find('\0');
     if (nul != std::string_view::npos) d = d.substr(0, nul);
-    if (!tokenize_sexp(d, t, 64, n) || n < 3 || t[0] != "(") { send_text(c, "(error illegal_command_form)"); return; }
     const int own = c.side == Side::Right ? 1 : 0;
+    // say and team_graphic carry long payloads: only their keyword is tokenised here.
+    std::size_t b = 0;
+    while (b < d.size() && d[b] == ' ') ++b;
+    const bool long_form = d.substr(b).starts_with("(say ") || d.substr(b).starts_with("(team_graphic ");
+    if (long_form) {
+      t[0] = "(";
+      t[1] = d.substr(b).starts_with("(say ") ? "say" : "team_graphic";
+      n = 3;
+    } else if (!tokenize_sexp(d, t, 64, n) || n < 3 || t[0] != "(") {
+      send_text(c, "(error illegal_command_form)");
+      return;
+    }
     const std::string_view kw = t[1];
     if (kw == "eye" && n == 4) {
       c.eye = t[2] == "on";
@@ -552,25 +619,69 @@ struct Server::Impl {
       std::string_view payload = e > b ? d.substr(b, e - b) : std::string_view{};
       while (!payload.empty() && payload.front() == ' ') payload.remove_prefix(1);
       if (payload.empty() || payload.front() != '(') { send_text(c, "(error could_not_parse_say)"); return; }
-      coach_msgs.push_back({own, std::string(payload)});
+      const bool freeform = payload.starts_with("(freeform");
+      int deliver = result.steps + 1;  // counted in steps: time stands still outside play_on
+      if (st().play_mode == PlayMode::PlayOn) {
+        // In play_on: freeform only inside the periodic window, and every message waits clang_mess_delay.
+        const int since = st().time - play_on_since;
+        if (freeform && !(since > sp().freeform_wait_period && since % 600 < sp().freeform_send_period)) {
+          send_text(c, "(error cannot_say_freeform_while_playon)");
+          return;
+        }
+        deliver = result.steps + sp().clang_mess_delay;
+      }
+      if (freeform && freeform_count[own] >= sp().say_coach_cnt_max) {
+        send_text(c, "(error said_too_many_freeform_messages)");
+        return;
+      }
+      if (freeform) ++freeform_count[own];
+      const int version = payload.starts_with("(rule") || payload.starts_with("(del") ? 8 : 7;
+      coach_msgs.push_back({own, deliver, version, std::string(payload)});
       send_text(c, "(ok say)");
     } else if (kw == "change_player_type" && n >= 5) {
       coach_change_type(c, t[2], t[3]);
     } else if (kw == "team_graphic") {
-      out.clear();
-      out.put("(ok team_graphic)");
-      send(c, out);
+      coach_team_graphic(c, d);
     } else if (kw == "done") {
       c.waiting_done = false;
     } else if (kw == "bye") {
       c.alive = false;
       coach_connected[own] = false;
       coach_gone[own] = true;
-    } else if (kw == "compression") {
-      send_text(c, "(warning compression_unsupported)");
+    } else if (kw == "compression" && n == 4) {
+      int level = -1;
+      std::from_chars(t[2].data(), t[2].data() + t[2].size(), level);
+      enable_compression(c, level);
     } else {
       send_text(c, "(error unknown_command)");
     }
+  }
+
+  /// (team_graphic (X Y "xpm line" ...)): checks the XPM tile's header against its line count.
+  void coach_team_graphic(Client& c, std::string_view d) {
+    std::size_t p = d.find('(', d.find("team_graphic"));
+    int x = -1, y = -1;
+    if (p == std::string_view::npos || std::sscanf(std::string(d.substr(p + 1, 32)).c_str(), "%d %d", &x, &y) != 2) {
+      send_text(c, "(error illegal_command_form)");
+      return;
+    }
+    std::vector<std::string_view> lines;
+    for (std::size_t q = d.find('"', p); q != std::string_view::npos; q = d.find('"', q + 1)) {
+      const std::size_t e = d.find('"', q + 1);
+      if (e == std::string_view::npos) break;
+      lines.push_back(d.substr(q + 1, e - q - 1));
+      q = e;
+    }
+    int w = 0, h = 0, colors = 0, cpp = 0;
+    const bool header = !lines.empty() &&
+        std::sscanf(std::string(lines[0]).c_str(), "%d %d %d %d", &w, &h, &colors, &cpp) == 4;
+    if (!header || w <= 0 || h <= 0 || colors <= 0 || static_cast<int>(lines.size()) != 1 + colors + h) {
+      send_text(c, "(error invalid_xpm_data)");
+      return;
+    }
+    out.clear();
+    out.put("(ok team_graphic ").put_int(x).put(' ').put_int(y).put(')');
+    send(c, out);
   }
 
   void coach_change_type(Client& c, std::string_view unum_s, std::string_view type_s) {
@@ -690,8 +801,10 @@ struct Server::Impl {
       broadcast_type_changes();
     } else if (kw == "done") {
       c.waiting_done = false;
-    } else if (kw == "compression") {
-      send_text(c, "(warning compression_unsupported)");
+    } else if (kw == "compression" && n == 4) {
+      int level = -1;
+      std::from_chars(t[2].data(), t[2].data() + t[2].size(), level);
+      enable_compression(c, level);
     } else {
       send_text(c, "(error unknown_command)");
     }
@@ -785,9 +898,13 @@ struct Server::Impl {
           send(c, out);
         }
         for (const auto& cm : coach_msgs) {
-          if (cm.team != (c.side == Side::Right ? 1 : 0)) continue;
+          if (cm.team != (c.side == Side::Right ? 1 : 0) || cm.deliver_at > result.steps) continue;
           out.clear();
-          out.put("(hear ").put_int(t).put(cm.team == 0 ? " online_coach_left " : " online_coach_right ").put(cm.text).put(')');
+          out.put("(hear ").put_int(t).put(cm.team == 0 ? " online_coach_left " : " online_coach_right ");
+          // A player that did not declare a clang range covering the message gets a placeholder.
+          if (c.clang_min <= cm.version && cm.version <= c.clang_max) out.put(cm.text);
+          else out.put("(unsupported_clang)");
+          out.put(')');
           send(c, out);
         }
         // Own messages are always echoed.
@@ -855,7 +972,7 @@ struct Server::Impl {
     }
     says.clear();
     trainer_says.clear();
-    coach_msgs.clear();
+    std::erase_if(coach_msgs, [this](const CoachMsg& m) { return m.deliver_at <= result.steps; });
   }
 
   std::mt19937& sim_rng() { return sim.rng().engine(); }
@@ -939,8 +1056,16 @@ struct Server::Impl {
     result.end_reason = std::move(reason);
   }
 
+  void track_play_on() {
+    if (st().play_mode != last_mode) {
+      if (st().play_mode == PlayMode::PlayOn) play_on_since = st().time;
+      last_mode = st().play_mode;
+    }
+  }
+
   void step_and_send() {
     sim.step();
+    track_play_on();
     for (auto& cap : hear_cap)
       for (int& v : cap) v = std::min(sp().hear_max, v + sp().hear_inc);
     flush_referee();
@@ -1058,6 +1183,7 @@ struct Server::Impl {
   std::vector<std::unique_ptr<Client>> clients;
   std::vector<pollfd> pfds;
   std::vector<char> recv_buf;
+  std::vector<char> zbuf, unzbuf;   // compression buffers, grown once
   TextBuffer out;
   ParsedDatagram parsed;
 
@@ -1075,7 +1201,10 @@ struct Server::Impl {
 
   std::vector<PendingSay> says;
   std::vector<std::string> trainer_says;
-  struct CoachMsg { int team; std::string text; };
+  struct CoachMsg { int team; int deliver_at; int version; std::string text; };  // deliver_at: step count
+  int freeform_count[2] = {0, 0};
+  int play_on_since = 0;
+  PlayMode last_mode = PlayMode::BeforeKickOff;
   std::vector<CoachMsg> coach_msgs;
   std::vector<int> order;
 
