@@ -73,7 +73,8 @@ inline std::array<Vec2, kGridSize> safe_ball_grid(const ServerParams& sp, const 
 }
 
 /// Smallest clearance (centre distance minus the opponent's reach) from point to the opponents
-/// seen recently, with each opponent advanced by one step of its velocity.
+/// (and players of unknown side) seen recently, each advanced by one step of its velocity;
+/// 1e9 when there are none.
 inline double opponent_clearance(const WorldState& ws, Vec2 point, double extra_reach, int max_pos_count = 5) {
   double best = 1e9;
   for (int i = 0, n = known_players(ws); i < n; ++i) {
