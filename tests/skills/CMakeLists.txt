@@ -11,3 +11,8 @@ add_executable(skills_test
 target_compile_definitions(skills_test PRIVATE FULLBACK_SKILLS_DATA="${FULLBACK_TEST_DATA_DIR}/skills")
 target_link_libraries(skills_test PRIVATE fullback_sdk fullback_warnings GTest::gtest_main)
 gtest_discover_tests(skills_test)
+
+# Separate binary: it replaces the global operator new to count allocations.
+add_executable(skills_alloc_test alloc_test.cpp)
+target_link_libraries(skills_alloc_test PRIVATE fullback_sdk fullback_warnings GTest::gtest_main)
+gtest_discover_tests(skills_alloc_test)
