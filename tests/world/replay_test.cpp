@@ -57,6 +57,26 @@ TEST(WorldReplay, TranscriptDecodes) {
   EXPECT_EQ(t->params.type_count, 18);
 }
 
+TEST(WorldReplay, SelfBodySensorsMatchTheFullstate) {
+  auto t = load();
+  ASSERT_TRUE(t);
+  wm_accuracy::Replayer r(*t);
+  int n = 0, stamina_ok = 0, recovery_ok = 0, neck_ok = 0;
+  while (r.step()) {
+    if (!r.fwm().has_data() || !r.cycle().has_fullstate) continue;
+    const SelfInfo& w = r.wm().state().self;
+    const SelfInfo& f = r.fwm().state().self;
+    ++n;
+    stamina_ok += std::fabs(w.stamina - f.stamina) < 0.01 && std::fabs(w.effort - f.effort) < 1e-4;
+    recovery_ok += std::fabs(w.recovery - f.recovery) < 1e-3;
+    neck_ok += std::fabs(w.neck - f.neck) < 0.6;
+  }
+  ASSERT_GT(n, 400);
+  EXPECT_EQ(stamina_ok, n);
+  EXPECT_GT(recovery_ok, n * 95 / 100);
+  EXPECT_GT(neck_ok, n * 95 / 100);
+}
+
 TEST(WorldReplay, AccuracyAgainstFullstateInPlayOn) {
   auto t = load();
   ASSERT_TRUE(t);
@@ -76,6 +96,30 @@ TEST(WorldReplay, AccuracyAgainstFullstateInPlayOn) {
   EXPECT_LT(s.player_pos_seen[0].mean, 0.19);
   EXPECT_LT(s.player_pos_seen[1].mean, 0.40);
   EXPECT_GT(s.player_coverage[1], 0.95);
+}
+
+TEST(WorldReplay, GoalieCatchAndHeldBall) {
+  std::string error;
+  auto t = wm_accuracy::load_transcript(FULLBACK_WORLD_TEST_DATA "/synch_fullstate_l1_goalie_t225-274.txt", error);
+  ASSERT_TRUE(t) << error;
+  EXPECT_TRUE(t->goalie);
+  wm_accuracy::Replayer r(*t);
+  double catch_at_240 = -1;
+  int held = 0;
+  double held_err = 0;
+  while (r.step()) {
+    const WorldState& w = r.wm().state();
+    const WorldState& f = r.fwm().state();
+    if (!r.fwm().has_data()) continue;
+    if (w.time == 240 && catch_at_240 < 0) catch_at_240 = w.self.catch_probability;  // the goalie sent (catch) here
+    if (f.play_mode == PlayMode::GoalieCatchBall_l) {
+      ++held;
+      held_err += w.ball.pos.dist(f.ball.pos);
+    }
+  }
+  EXPECT_GT(catch_at_240, 0.9);
+  ASSERT_GT(held, 5);
+  EXPECT_LT(held_err / held, 0.1);  // the ball follows the goalie, also through its (move)
 }
 
 // ---- the same match seen from the right side -------------------------------------------

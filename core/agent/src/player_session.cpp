@@ -52,6 +52,7 @@ struct PlayerSession::Impl {
   int arm_movable = 0;
   int stopped = 0;              // steps at the same cycle number, for the log stamp
   int last_time = -1;
+  double last_sense_at = 0;
   DecisionTrigger pending = DecisionTrigger::None;
   CommandSet sent_since_sense;  // what the world model dead-reckons with
   std::array<char, 8192> rx{};
@@ -59,8 +60,11 @@ struct PlayerSession::Impl {
 
   Impl(const PlayerOptions& o, DecisionMaker& d) : opt(o), dm(d) {}
 
+  /// True when a console message of this level is shown; check it before building the text.
+  bool shows(LogLevel level) const { return level <= opt.log_level; }
+
   void console(LogLevel level, const char* fmt, const std::string& a) const {
-    if (level > opt.log_level) return;
+    if (!shows(level)) return;
     std::fprintf(stderr, "fullback-player %s %s: ", opt.team.c_str(), unum > 0 ? std::to_string(unum).c_str() : "?");
     std::fprintf(stderr, fmt, a.c_str());
     std::fputc('\n', stderr);
@@ -182,17 +186,22 @@ struct PlayerSession::Impl {
         sent_since_sense.clear();
         timing.on_sense_body(sb.time, sb.view_width, t);
         if (timing.missed() > missed_before) {
-          log.write(LogLevel::Warn, "timing", "missed %d cycle(s)", timing.missed() - missed_before);
-          console(LogLevel::Info, "%s", "missed a cycle before " + std::to_string(sb.time));
+          // The gap tells a server burst (two steps back to back) from a stall on our side.
+          log.write(LogLevel::Warn, "timing", "missed %d cycle(s): the previous sense_body came %.1f ms before",
+                    timing.missed() - missed_before, t - last_sense_at);
+          if (shows(LogLevel::Info)) console(LogLevel::Info, "%s", "missed a cycle before " + std::to_string(sb.time));
         }
         if (const int lost = tracker.on_sense_body(counts_of(sb)); lost > 0) {
           log.write(LogLevel::Warn, "command", "%d command(s) lost (server counters behind)", lost);
-          console(LogLevel::Info, "%s", std::to_string(lost) + " command(s) lost at " + std::to_string(sb.time));
+          if (shows(LogLevel::Info))
+            console(LogLevel::Info, "%s", std::to_string(lost) + " command(s) lost at " + std::to_string(sb.time));
         }
+        last_sense_at = t;
         frozen = sb.tackle_expires > 0 || sb.foul_charged > 0;
         arm_movable = sb.arm_movable;
-        log.write(LogLevel::Debug, "sense", "sense_body width=%s see_expected=%d deadline=%+.1fms",
-                  std::string(view_width_name(sb.view_width)).c_str(), timing.see_expected() ? 1 : 0,
+        const std::string_view width = view_width_name(sb.view_width);  // no allocation per cycle
+        log.write(LogLevel::Debug, "sense", "sense_body width=%.*s see_expected=%d deadline=%+.1fms",
+                  static_cast<int>(width.size()), width.data(), timing.see_expected() ? 1 : 0,
                   timing.deadline_ms() ? *timing.deadline_ms() - t : -1.0);
         break;
       }
@@ -219,24 +228,31 @@ struct PlayerSession::Impl {
         wm.update_change_player_type(decoder.change_player_type());
         break;
       case MessageType::Think:
+        if (!synch) {
+          // Only a synch-mode server sends (think); after a reconnect no server_param told us.
+          synch = true;
+          timing.set_synch_mode(true);
+          tracker.set_strict(true);
+          log.write(LogLevel::Info, "system", "(think) received: synch mode");
+        }
         if (timing.on_think(t)) pending = DecisionTrigger::Think;
         else send("(done)");  // every think needs its done, even a repeated one
         break;
       case MessageType::Error:
         ++summary.errors;
         log.text(LogLevel::Warn, "server", msg);
-        console(LogLevel::Warn, "%s", "server replied " + std::string(msg));
+        if (shows(LogLevel::Warn)) console(LogLevel::Warn, "%s", "server replied " + std::string(msg));
         break;
       case MessageType::Warning:
         log.text(LogLevel::Info, "server", msg);
-        console(LogLevel::Info, "%s", "server replied " + std::string(msg));
+        if (shows(LogLevel::Info)) console(LogLevel::Info, "%s", "server replied " + std::string(msg));
         break;
       case MessageType::Malformed:
       case MessageType::Unknown:
         ++summary.parse_failures;
-        log.write(LogLevel::Warn, "parse", "%s", std::string(decoder.last_error()).c_str());
+        log.write(LogLevel::Warn, "parse", "%.*s", static_cast<int>(decoder.last_error().size()), decoder.last_error().data());
         log.text(LogLevel::Warn, "parse", msg);
-        console(LogLevel::Info, "%s", "could not parse a message: " + std::string(decoder.last_error()));
+        if (shows(LogLevel::Info)) console(LogLevel::Info, "%s", "could not parse a message: " + std::string(decoder.last_error()));
         break;
       default:
         log.text(LogLevel::Debug, "recv", msg, 120);
@@ -289,7 +305,11 @@ struct PlayerSession::Impl {
     tracker.on_sent(cmds);
     sent_since_sense = cmds;
     const double end = now_ms();
+    const int late_before = timing.late();
     timing.on_decided(end, trigger);
+    if (timing.late() > late_before)
+      log.write(LogLevel::Warn, "timing", "late decision: sent %.1f ms after its %s (decision took %.2f ms)",
+                timing.last_decision_delay_ms(), synch ? "think" : "sense_body", end - start);
     log.write(LogLevel::Debug, "decide", "%s %.2fms: %.*s",
               trigger == DecisionTrigger::Think ? "think" : trigger == DecisionTrigger::See ? "see" : "deadline",
               end - start, static_cast<int>(text.size()), text.data());

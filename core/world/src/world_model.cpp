@@ -105,13 +105,14 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   const bool first = !have_sense_body_;
   state_.stoppage_steps = (!first && sb.time == last_sb_time_) ? state_.stoppage_steps + 1 : 0;
   state_.time = sb.time;
-  state_.heard_count = 0;
+  consume_heard();
 
   // Which of last cycle's commands the server executed (sense_body counters).
   const bool kicked = !first && sb.kick_count > counts_[0];
   const bool turned = !first && sb.turn_count > counts_[2];
   const bool necked = !first && sb.turn_neck_count > counts_[3];
   const bool moved = !first && sb.move_count > counts_[4];
+  const bool dashed = !first && sb.dash_count > counts_[1];
   counts_[0] = sb.kick_count;
   counts_[1] = sb.dash_count;
   counts_[2] = sb.turn_count;
@@ -134,7 +135,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
     // Neck: dead-reckon exactly, keep it only while consistent with the truncated report.
     double neck_pred = neck_;
     if (necked && last_sent.turn_neck) neck_pred = neck_after_turn(neck_, last_sent.turn_neck->moment, sp);
-    const double n = sb.neck;
+    const double n = std::isfinite(sb.neck) ? std::clamp(sb.neck, sp.minneckang, sp.maxneckang) : neck_;
     const double lo = n > 0 ? n : n < 0 ? n - 1.0 : -1.0;
     const double hi = n > 0 ? n + 1.0 : n < 0 ? n : 1.0;
     neck_ = (neck_pred >= lo - 0.01 && neck_pred <= hi + 0.01) ? neck_pred : untruncate(n);
@@ -142,9 +143,11 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
     if (first) { have_face_ = true; face_var_ = 400.0; }
     // In before_kick_off the server zeroes every velocity, and the direction of a zero
     // velocity is reported as trunc(norm(0 - face)): a face measurement without a see.
-    if (state_.play_mode == PlayMode::BeforeKickOff && sb.speed == 0.0) {
-      const double meas_face = normalize_deg(-untruncate(sb.speed_dir));
-      const double meas_var = sb.speed_dir == 0.0 ? 0.34 : 0.09;
+    const double sb_speed = std::isfinite(sb.speed) ? std::max(sb.speed, 0.0) : speed_;
+    const double sb_speed_dir = std::isfinite(sb.speed_dir) ? sb.speed_dir : 0.0;
+    if (state_.play_mode == PlayMode::BeforeKickOff && sb_speed == 0.0) {
+      const double meas_face = normalize_deg(-untruncate(sb_speed_dir));
+      const double meas_var = sb_speed_dir == 0.0 ? 0.34 : 0.09;
       const double w = face_var_ / (face_var_ + meas_var);
       const double face_now = normalize_deg(body_ + neck_);
       body_ = normalize_deg(face_now + w * normalize_deg(meas_face - face_now) - neck_);
@@ -153,8 +156,9 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
     const double face = body_ + neck_;
 
     // Velocity from sense_body (speed and truncated direction relative to the head).
-    speed_ = sb.speed;
-    speed_dir_ = sb.speed_dir;
+    const Vec2 prev_vel = vel_;
+    speed_ = sb_speed;
+    speed_dir_ = sb_speed_dir;
     vel_ = speed_ > 0 ? Vec2::polar(speed_, face + untruncate(speed_dir_)) : Vec2{};
 
     if (moved) {
@@ -165,11 +169,19 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
       }
     } else if (have_pos_) {
       const double decay = self_decay();
-      pos_ += vel_ / decay;  // moved by the pre-decay velocity
-      const double sq = 0.01 / kSqrt3 / 2.0 / decay;
-      const double sd = speed_ * (0.5 / kSqrt3) * kDeg2Rad / decay;
-      pos_var_ += sq * sq + sd * sd + 1e-5;
-      if (sb.collision_player || sb.collision_post || sb.collision_ball) pos_var_ += 0.05;
+      if (sb.collision_player || sb.collision_post || sb.collision_ball) {
+        // The reported velocity was multiplied by -0.1 after the move: the move itself is
+        // last velocity + our dash (physics.md §3, §10), plus an unknown separation push.
+        const BodyCommand none;
+        const Vec2 v_post = predict_self_velocity(prev_vel, dashed ? last_sent.body : none, body_, state_.self.effort, type, sp);
+        pos_ += v_post / decay;
+        pos_var_ += 0.05;
+      } else {
+        pos_ += vel_ / decay;  // moved by the pre-decay velocity
+        const double sq = 0.01 / kSqrt3 / 2.0 / decay;
+        const double sd = speed_ * (0.5 / kSqrt3) * kDeg2Rad / decay;
+        pos_var_ += sq * sq + sd * sd + 1e-5;
+      }
     }
     apply_kick_off_placement();
     if (pos_count_ < kNeverSeen) ++pos_count_;
@@ -178,12 +190,36 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
 
   // Ball and players move one step.
   predict_ball(sb, kicked, last_sent);
+  if (holding_ball_ && (kicked || state_.play_mode == PlayMode::PlayOn)) holding_ball_ = false;
+  if (holding_ball_) {
+    // A caught ball sits in front of the goalie (physics.md §9), also after its moves.
+    const PlayerType& t = params_->type(state_.self.type_id);
+    ball_.reset(pos_ + Vec2::polar(t.player_size + sp.ball_size, body_), pos_var_ + 0.01, {}, 1e-6);
+    ball_pos_count_ = std::min(ball_pos_count_, 1);
+    ball_vel_count_ = std::min(ball_vel_count_, 1);
+  }
   if (ball_pos_count_ < kNeverSeen) ++ball_pos_count_;
   if (ball_vel_count_ < kNeverSeen) ++ball_vel_count_;
-  if (is_set_play_with_ball_at_rest(state_.play_mode) && ball_.initialized()) ball_.update_velocity({}, 1e-4);
+  if (is_set_play_with_ball_at_rest(state_.play_mode) && ball_.initialized()) ball_.stop();
   players_.age(player_motion());
 
   SelfInfo& s = state_.self;
+  // Recovery is not sent. It only falls, by recover_dec per step at low stamina (physics.md
+  // §6); and the capacity drops by exactly the stamina recovered in the step, so
+  // inc / stamina_inc_max measures it (capacity is printed with 6 digits: +-0.5 above 1e5).
+  if (!first && std::isfinite(sb.capacity) && std::isfinite(sb.stamina)) {
+    if (sb.stamina <= sp.recover_dec_thr * sp.stamina_max) s.recovery = std::max(sp.recover_min, s.recovery - sp.recover_dec);
+    const double inc = prev_capacity_ - sb.capacity;
+    const double print_step = sb.capacity >= 1e5 ? 1.0 : sb.capacity >= 1e4 ? 0.1 : 0.01;
+    if (inc > 1e-9 && sb.capacity > 0.0 && sb.stamina < sp.stamina_max - 1e-6 && type.stamina_inc_max > 0.0) {
+      const double measured = inc / type.stamina_inc_max;
+      if (std::fabs(measured - s.recovery) > 1.01 * print_step / type.stamina_inc_max)
+        s.recovery = std::clamp(measured, sp.recover_min, 1.0);
+    } else if (sb.capacity > prev_capacity_ + 1e-9) {
+      s.recovery = sp.recover_init;  // capacity refilled: the referee recovered everyone
+    }
+  }
+  prev_capacity_ = sb.capacity;
   s.stamina = sb.stamina;
   s.effort = sb.effort;
   s.stamina_capacity = sb.capacity;
@@ -271,29 +307,39 @@ void WorldModel::update_see(const protocol::SeeMessage& see) {
   };
 
   // Ball.
-  if (see.has_ball) {
+  if (see.has_ball && std::isfinite(see.ball.dist) && std::isfinite(see.ball.dir)) {
     const protocol::SeenBall& b = see.ball;
     double hw = 0;
     const PolarSighting ps = make_polar(b.dist, b.dir, b.has_change, b.dist_change, b.dir_change, hw);
-    ball_.update(ps);
+    ball_.update(ps, 9.0);  // tight gate: a kick we did not see restarts the filter
     ball_pos_count_ = 0;
     if (b.has_change) ball_vel_count_ = 0;
     else if (ball_.vel_var() < 0.01) ball_vel_count_ = std::min(ball_vel_count_, 1);
   } else if (ball_.initialized()) {
-    // Not seen although it should be: the estimate is wrong; widen it.
+    // Not seen although the estimate lies in the view cone: the ball is outside it. Move the
+    // estimate just outside the nearest cone edge (or the close-view circle) and widen it.
     const Vec2 rel = ball_.pos() - pos_;
     const double half = 0.5 * visible_angle_deg(state_.self.view_width, sp.visible_angle);
-    const double unc = 1.0 + 2.0 * std::sqrt(ball_.pos_var());
-    if (rel.length() > unc && angle_diff_deg(rel.dir_deg(), face) + std::atan2(unc, rel.length()) * kRad2Deg < half) {
-      ball_.inflate(25.0, 1.0);
+    const double d = rel.length();
+    const double off = normalize_deg(rel.dir_deg() - face);
+    if (d < sp.visible_distance) {
+      ball_.shift(rel.with_length(sp.visible_distance + 0.3 - d));
+      ball_.inflate(1.0, 0.25);
+      ball_pos_count_ = std::max(ball_pos_count_, 5);
+    } else if (std::fabs(off) < half - 1.0) {
+      const double edge = off >= 0 ? half + 3.0 : -(half + 3.0);
+      ball_.shift(Vec2::polar(d, face + edge) - rel);
+      ball_.inflate(4.0, 1.0);
       ball_pos_count_ = std::max(ball_pos_count_, 10);
     }
   }
 
   // Players.
   int n = 0;
-  for (int i = 0; i < see.player_count && n < static_cast<int>(sightings_.size()); ++i) {
+  const int seen_players = std::min(see.player_count, static_cast<int>(see.players.size()));
+  for (int i = 0; i < seen_players && n < static_cast<int>(sightings_.size()); ++i) {
     const protocol::SeenPlayer& p = see.players[static_cast<std::size_t>(i)];
+    if (!std::isfinite(p.dist) || !std::isfinite(p.dir)) continue;
     PlayerSighting& s = sightings_[static_cast<std::size_t>(n++)];
     s = PlayerSighting{};
     if (p.team.empty()) s.team = TeamTag::Unknown;
@@ -321,16 +367,30 @@ void WorldModel::update_see(const protocol::SeeMessage& see) {
   export_state();
 }
 
+void WorldModel::consume_heard() {
+  // The heard list holds what arrived since the last decision (referee messages come
+  // mid-cycle, after that cycle's decision, and must not be lost at the next sense_body).
+  if (decision_done_) {
+    state_.heard_count = 0;
+    decision_done_ = false;
+  }
+}
+
 void WorldModel::update_hear(const protocol::HearMessage& hear) {
+  consume_heard();
   const PlayMode before = state_.play_mode;
   apply_hear(state_, cards_, hear, state_.self.side == Side::Neutral ? Side::Left : state_.self.side);
+  if (hear.sender == protocol::HearMessage::Sender::Referee && state_.self.goalie) {
+    const std::string_view ours = state_.self.side == Side::Right ? "goalie_catch_ball_r" : "goalie_catch_ball_l";
+    if (hear.text == ours) holding_ball_ = true;
+  }
   if (state_.play_mode != before) {
     const PlayMode m = state_.play_mode;
     if (m == PlayMode::KickOff_l || m == PlayMode::KickOff_r || m == PlayMode::BeforeKickOff) {
       ball_.reset({0, 0}, 1e-4, {}, 1e-6);  // the referee puts the ball on the centre spot
       ball_pos_count_ = std::min(ball_pos_count_, 1);
     } else if (is_set_play_with_ball_at_rest(m) && ball_.initialized()) {
-      ball_.update_velocity({}, 1e-4);
+      ball_.stop();
     }
   }
 }
@@ -376,6 +436,7 @@ void WorldModel::export_state() {
 void WorldModel::prepare_decision() {
   export_state();
   fill_derived(state_, *params_);
+  decision_done_ = true;
 }
 
 }  // namespace fullback::world

@@ -165,11 +165,14 @@ void Simulator::kick_off() {
           }
         }
       };
-      for (Player& p : state_.players) {
-        if (p.enabled && p.side == side && p.goalie) assign(p);
+      for (const Player& p : state_.players) {
+        if (p.enabled && p.side == side && p.substituted && p.type < kMaxPlayerTypes) used[p.type] = true;
       }
       for (Player& p : state_.players) {
-        if (p.enabled && p.side == side && !p.goalie) assign(p);
+        if (p.enabled && p.side == side && p.goalie && !p.substituted) assign(p);
+      }
+      for (Player& p : state_.players) {
+        if (p.enabled && p.side == side && !p.goalie && !p.substituted) assign(p);
       }
     }
   }
@@ -197,10 +200,9 @@ void Simulator::move_player(Side side, int unum, Vec2 pos, std::optional<double>
   }
   Player& p = state_.player(side, unum);
   p.pos = pos;
-  if (body) {
-    const double b = std::clamp(*body, params_->server.minmoment, params_->server.maxmoment);
-    p.body = p.body_next = b;
-  }
+  // rcssserver places the player with the given or the committed body: a pending turn is dropped.
+  const double b = body ? std::clamp(*body, params_->server.minmoment, params_->server.maxmoment) : p.body;
+  p.body = p.body_next = b;
   if (vel) p.vel = *vel;
   FULLBACK_SIM_CONTEXT;
   resolve_collisions(ctx);
@@ -213,13 +215,18 @@ void Simulator::recover() {
 
 bool Simulator::change_player_type(Side side, int unum, int type) {
   if (side == Side::Neutral || unum < 1 || unum > kTeamSize || type < 0 || type >= params_->type_count) return false;
+  // A substitution: the new type with fresh stamina and hearing, cards cleared.
   Player& p = state_.player(side, unum);
   p.type = type;
+  p.substituted = true;
   const auto& sp = params_->server;
   p.stamina = sp.stamina_max;
-  p.recovery = sp.recover_init;
+  p.recovery = 1.0;
   p.effort = params_->type(type).effort_max;
   p.capacity = sp.stamina_capacity;
+  p.hear_capacity_our = p.hear_capacity_opp = sp.hear_max;
+  p.card = Card::None;
+  p.yellow_cards = 0;
   return true;
 }
 
