@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -130,7 +131,11 @@ int main(int argc, char** argv) {
       std::cout << "\n";
       continue;
     }
-    const pid_t pid = fork();
+    pid_t pid = fork();
+    for (int retry = 0; pid < 0 && errno == EAGAIN && retry < 20; ++retry) {  // busy machine: try again
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      pid = fork();
+    }
     if (pid < 0) { std::perror("fullback-team: fork"); break; }
     if (pid == 0) {
       sigprocmask(SIG_UNBLOCK, &sigs, nullptr);

@@ -10,7 +10,8 @@ cat > "$tmp/fake-player" <<'PLAYER'
 echo "$*" >> "$(dirname "$0")/calls.txt"
 PLAYER
 chmod +x "$tmp/fake-player"
-"$launcher" --team "$team" --player "$tmp/fake-player" --interval-ms 20 --port 6111 --team-name Probe
+"$launcher" --team "$team" --player "$tmp/fake-player" --interval-ms 20 --port 6111 --team-name Probe 2> "$tmp/launcher.err" \
+  || { echo "launcher failed"; cat "$tmp/launcher.err"; cat "$tmp/calls.txt"; exit 1; }
 n=$(wc -l < "$tmp/calls.txt")
 [ "$n" -eq 11 ] || { echo "expected 11 players, got $n"; cat "$tmp/calls.txt"; exit 1; }
 # The goalie (player 1 in the shipped team) starts first.
@@ -21,8 +22,9 @@ abs_team="$(cd "$(dirname "$team")" && pwd)/$(basename "$team")"
   || { echo "unexpected arguments"; cat "$tmp/calls.txt"; exit 1; }
 # -n 3 starts three; a broken team file is refused with its position.
 rm "$tmp/calls.txt"
-"$launcher" --team "$team" --player "$tmp/fake-player" --interval-ms 0 -n 3
-[ "$(wc -l < "$tmp/calls.txt")" -eq 3 ] || { echo "-n 3 did not start 3"; exit 1; }
+"$launcher" --team "$team" --player "$tmp/fake-player" --interval-ms 0 -n 3 2> "$tmp/launcher.err" \
+  || { echo "launcher -n 3 failed"; cat "$tmp/launcher.err"; exit 1; }
+[ "$(wc -l < "$tmp/calls.txt")" -eq 3 ] || { echo "-n 3 did not start 3"; cat "$tmp/launcher.err"; exit 1; }
 printf '[team]\nname = "X"\nbogus = 1\n' > "$tmp/bad.toml"
 if out=$("$launcher" --team "$tmp/bad.toml" --player "$tmp/fake-player" 2>&1); then echo "bad team file accepted"; exit 1; fi
 echo "$out" | grep -q "bad.toml:3:1: unknown key 'bogus' in \[team\]" || { echo "unexpected error: $out"; exit 1; }
