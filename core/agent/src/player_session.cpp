@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <optional>
 #include <string_view>
 
@@ -14,6 +15,7 @@
 #include <fullback/agent/udp_client.h>
 #include <fullback/protocol/decoder.h>
 #include <fullback/protocol/encoder.h>
+#include <fullback/world/accuracy_recorder.h>
 #include <fullback/world/fullstate_world_model.h>
 #include <fullback/world/world_model.h>
 
@@ -43,6 +45,8 @@ struct PlayerSession::Impl {
   CommandTracker tracker;
   DebugLog log;
   RunSummary summary;
+  std::ofstream accuracy_csv;
+  std::optional<world::AccuracyRecorder> accuracy;  // WM vs FWM each decision, when asked for
 
   Side side = Side::Neutral;
   int unum = 0;
@@ -264,6 +268,7 @@ struct PlayerSession::Impl {
     const double start = now_ms();
     wm.prepare_decision();
     if (fwm.has_data()) fwm.prepare_decision();
+    if (accuracy && fwm.has_data()) accuracy->record(wm.state(), fwm.state(), wm.state().self.pos_count == 0);
     if (log.enabled(LogLevel::Debug)) {
       const WorldState& w = wm.state();
       log.write(LogLevel::Debug, "world", "%s valid=%d mode=%s self=(%.2f,%.2f) body=%.1f neck=%.1f count=%d stamina=%.0f "
@@ -370,6 +375,12 @@ struct PlayerSession::Impl {
     if (!opt.log_dir.empty()) {
       const std::string err = log.open(opt.log_dir, opt.team + "-" + std::to_string(unum) + ".log", opt.log_level);
       if (!err.empty()) console(LogLevel::Warn, "%s", err);
+    }
+    if (!opt.wm_accuracy_dir.empty()) {
+      const std::string path = opt.wm_accuracy_dir + "/" + opt.team + "-" + std::to_string(unum) + ".wm.csv";
+      accuracy_csv.open(path);
+      if (accuracy_csv) accuracy.emplace(accuracy_csv);
+      else console(LogLevel::Warn, "%s", "cannot write the accuracy file " + path);
     }
     log.write(LogLevel::Info, "system", "connected as %c %d (%s), server port %d", side_char(side), unum,
               opt.goalie ? "goalie" : "player", client.peer_port());

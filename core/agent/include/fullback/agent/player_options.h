@@ -21,6 +21,7 @@ struct PlayerOptions {
   LogLevel log_level = LogLevel::Warn;
   std::string log_dir;          ///< non-empty: write a per-player debug log there
   std::string team_config;      ///< team configuration file, for a configured DecisionMaker
+  std::string wm_accuracy_dir;  ///< non-empty: per-cycle WM-vs-FWM error CSV <team>-<unum>.wm.csv there
   double server_wait_seconds = 5;  ///< no message for this long: the server is gone
   int init_attempts = 5;        ///< init datagrams sent before giving up
   double init_timeout_seconds = 1; ///< wait for an init reply, per attempt
