@@ -5,7 +5,8 @@
 # simulator fullback-sim, in synch mode; otherwise says what to start. Prints the final score.
 # Environment: HALF (half length in seconds, default 30 = 2x300 cycles), PORT (default 6000),
 # SYNCH (true/false, default true), PLAYERS (per team, default 11), OUT (log dir, default a
-# temp dir), LEFT/RIGHT (team names).
+# temp dir), LEFT/RIGHT (team names), SERVER_ARGS (extra server::name=value options),
+# LEFT_ARGS/RIGHT_ARGS (extra fullback-player options for each team, e.g. --team-config FILE).
 set -uo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -57,16 +58,16 @@ RCSS_CONF_DIR="$out/conf" "$server" \
   server::port="$port" server::coach_port=$((port + 1)) server::olcoach_port=$((port + 2)) \
   server::game_logging=true server::game_log_dir="$out" server::game_log_fixed=true \
   server::game_log_fixed_name=match server::game_log_dated=false server::game_log_compression=0 \
-  server::text_logging=false >"$out/server.log" 2>&1 &
+  server::text_logging=false ${SERVER_ARGS:-} >"$out/server.log" 2>&1 &
 server_pid=$!
 trap 'kill -INT $server_pid 2>/dev/null' INT TERM
 
 # Wait for the server's player port to take datagrams before the teams come.
 sleep 0.5
-"$here/start-team.sh" -p "$port" -t "$left" -n "$players" -b "$player" -l "$out/left" >"$out/left.out" 2>&1 &
+"$here/start-team.sh" -p "$port" -t "$left" -n "$players" -b "$player" -l "$out/left" ${LEFT_ARGS:-} >"$out/left.out" 2>&1 &
 left_pid=$!
 sleep 1.5   # the left team connects first and gets side l
-"$here/start-team.sh" -p "$port" -t "$right" -n "$players" -b "$player" -l "$out/right" >"$out/right.out" 2>&1 &
+"$here/start-team.sh" -p "$port" -t "$right" -n "$players" -b "$player" -l "$out/right" ${RIGHT_ARGS:-} >"$out/right.out" 2>&1 &
 right_pid=$!
 
 wait "$server_pid"
