@@ -411,10 +411,14 @@ void BuiltinBehaviour::decide_neck_and_view(const WorldState& wm, CommandSet& ou
   const double moment = neck_target - wm.self.neck;
   if (std::fabs(moment) > 0.5) out.turn_neck = TurnNeck{std::clamp(moment, sp.minneckmoment, sp.maxneckmoment)};
 
-  // Wide when we need to find the ball or see the whole field, normal otherwise.
+  // Like helios-base's tactical view: narrow (a see every cycle) while the ball is within 20 m
+  // and kept in the cone by the neck, normal up to 40 m, wide to find the ball or see the field.
   const Situation s = situation_of(wm);
   ViewWidth want = ViewWidth::Normal;
   if (!ball_known || s == Situation::BeforeKickOff || (wm.ball.pos_valid() && ball_distance(wm) > 40.0)) want = ViewWidth::Wide;
+  else if (ball_distance(wm) < 20.0 && 
+           std::fabs(normalize_deg(body_next + neck_target - (wm.ball.pos - wm.self.pos).dir_deg())) < 25.0)
+    want = ViewWidth::Narrow;
   if (want != wm.self.view_width) out.change_view = ChangeView{want, std::nullopt};
 }
 
