@@ -1,0 +1,187 @@
+// formation (move): home positions from a formation file (Delaunay interpolation of ball-position
+// samples, one formation per situation), interception by the fastest teammate, blocking of the
+// ball holder by the nearest defender, stamina-aware positioning, and the goalie's line and catch.
+#include <algorithm>
+#include <array>
+#include <string>
+
+#include <fullback/sdk/plugin.h>
+#include <fullback/sdk/skills/skills.h>
+
+#include "formation.h"
+#include "move_tactics.h"
+
+namespace {
+
+using namespace fullback;
+using formation::FormationSet;
+using formation::Situation;
+
+class FormationMove final : public MoveBehaviour {
+ public:
+  static constexpr std::array kParams{
+      ParamSpec{"formation", "path", "", "formation file (TOML, relative to the role file)"},
+      ParamSpec{"intercept", "bool", "true", "the fastest teammate to the ball intercepts it"},
+      ParamSpec{"block", "bool", "true", "the nearest defender blocks an opponent that controls the ball"},
+      ParamSpec{"block_dist", "double", "2.0", "block point: metres from the threat towards our goal"},
+      ParamSpec{"block_max_x", "double", "10", "block only threats with x below this"},
+      ParamSpec{"tackle_probability", "double", "0.8", "tackle while blocking when at least this likely"},
+      ParamSpec{"dash_power", "double", "100", "dash power when rested or urgent"},
+      ParamSpec{"low_stamina", "double", "0.5", "share of stamina_max below which positioning slows down"},
+      ParamSpec{"low_stamina_power", "double", "50", "positioning dash power when the stamina is low"},
+      ParamSpec{"urgent_ball_x", "double", "-30", "ball x below which positioning is urgent (full power)"},
+      ParamSpec{"tolerance", "double", "1.0", "distance (m) counted as arrived home"},
+      ParamSpec{"offside_clamp", "bool", "true", "keep homes in their half behind the offside line"},
+      ParamSpec{"goalie_dist", "double", "3.0", "goalie: metres from the goal centre towards the ball"},
+      ParamSpec{"goalie_catch_probability", "double", "0.9", "goalie: catch when at least this likely"},
+  };
+
+  FormationMove(const PluginContext&, const Params& p)
+      : formations_(FormationSet::load_file(p.get_path("formation"))),
+        intercept_(p.get<bool>("intercept", {.fallback = true})),
+        block_(p.get<bool>("block", {.fallback = true})),
+        block_dist_(p.get<double>("block_dist", {.min = 0.3, .max = 20, .fallback = 2.0})),
+        block_max_x_(p.get<double>("block_max_x", {.min = -52.5, .max = 52.5, .fallback = 10})),
+        tackle_prob_(p.get<double>("tackle_probability", {.min = 0, .max = 1, .fallback = 0.8})),
+        power_(p.get<double>("dash_power", {.min = 0, .max = 100, .fallback = 100})),
+        low_stamina_(p.get<double>("low_stamina", {.min = 0, .max = 1, .fallback = 0.5})),
+        low_power_(p.get<double>("low_stamina_power", {.min = 0, .max = 100, .fallback = 50})),
+        urgent_x_(p.get<double>("urgent_ball_x", {.min = -52.5, .max = 52.5, .fallback = -30})),
+        tolerance_(p.get<double>("tolerance", {.min = 0.1, .max = 10, .fallback = 1.0})),
+        offside_clamp_(p.get<bool>("offside_clamp", {.fallback = true})),
+        goalie_dist_(p.get<double>("goalie_dist", {.min = 0.5, .max = 5.5, .fallback = 3.0})),
+        catch_prob_(p.get<double>("goalie_catch_probability", {.min = 0, .max = 1, .fallback = 0.9})) {}
+
+  void decide(const WorldView& w, Actions& act) override {
+    const WorldState& ws = w.state();
+    if (!skills::usable(ws)) return;
+    const Situation sit = formation::situation_of(w.play_mode(), w.our_side());
+    const BallInfo& ball = w.ball();
+    const Vec2 ball_pos = ball.pos_valid() ? ball.pos : Vec2{};
+
+    if (w.is_before_kick_off() || w.play_mode() == PlayMode::Goal_l || w.play_mode() == PlayMode::Goal_r) {
+      // Teleport into the own half (what the rules allow before a kick-off), then face the ball.
+      Vec2 spot = formations_.of(sit).position(w.self().unum, Vec2{});
+      spot.x = std::min(spot.x, -0.5);
+      if (w.self().pos.dist(spot) > tolerance_) act.move(spot);
+      else act.turn_to(ball_pos);
+      return;
+    }
+
+    table_.refresh(ws);
+    if (w.self().goalie) {
+      goalie(w, act, ball_pos);
+      return;
+    }
+    if (w.is_play_on()) {
+      if (intercept_ && self_fastest_teammate() && run_intercept(ws, act)) return;
+      if (block_ && defend(w, act)) return;
+    } else if (w.is_our_set_play() && w.self_nearest_to_ball()) {
+      // The kicker of our restart walks to the ball; the kick slot takes over once kickable.
+      if (go(ws, act, ball_pos, w.self_type().kickable_area() * 0.5, power_)) return;
+      act.turn_to(ball_pos);
+      return;
+    }
+    go_home(w, act, sit, ball_pos);
+  }
+
+ private:
+  bool self_fastest_teammate() const {
+    const int self = table_.self_steps();
+    if (self < 0) return false;
+    const auto mate = table_.first_teammate();
+    return !mate.valid() || self <= mate.steps;
+  }
+
+  bool run_intercept(const WorldState& ws, Actions& act) {
+    CommandSet tmp;
+    skills::intercept(ws, tmp);
+    return skills::forward_body(tmp, act);
+  }
+
+  /// The opponents reach the ball first and we are the nearest outfield teammate to where the
+  /// fastest opponent gets it: stand between it and our goal (tackle when likely to win it).
+  bool defend(const WorldView& w, Actions& act) {
+    const int theirs = table_.their_steps();
+    const int ours = table_.our_steps();
+    if (theirs < 0 || (ours >= 0 && ours <= theirs)) return false;
+    const auto opp = table_.first_opponent();
+    if (opp.index < 0) return false;
+    const Vec2 threat = opp.ball_pos;
+    if (threat.x > block_max_x_) return false;
+    const double my_dist = w.self().pos.dist(threat);
+    for (const PlayerInfo& m : w.teammates())
+      if (!m.goalie && m.pos.dist(threat) < my_dist) return false;
+    const WorldState& ws = w.state();
+    if (w.self().tackle_probability >= tackle_prob_ && tackle_prob_ > 0) {
+      CommandSet tmp;
+      if (skills::tackle(ws, w.their_goal(), {.min_probability = tackle_prob_}, tmp).ok && skills::forward_body(tmp, act))
+        return true;
+    }
+    const Vec2 spot = formation::block_point(threat, w.our_goal(), block_dist_);
+    if (!go(ws, act, spot, 0.5, power_)) act.turn_to(threat);
+    return true;
+  }
+
+  void goalie(const WorldView& w, Actions& act, Vec2 ball_pos) {
+    const WorldState& ws = w.state();
+    if (w.is_play_on() || w.is_penalty_mode()) {
+      CommandSet tmp;
+      if (skills::goalie_catch(ws, {.min_probability = catch_prob_}, tmp).ok && skills::forward_body(tmp, act)) return;
+      const int self = table_.self_steps();
+      const int theirs = table_.their_steps();
+      if (intercept_ && self >= 0 && self_fastest_teammate() && (theirs < 0 || self <= theirs) &&
+          skills::in_our_penalty_area(table_.self().ball_pos, -1.0) && run_intercept(ws, act))
+        return;
+    }
+    const ServerParams& sp = w.server_params();
+    const Vec2 spot = formation::goalie_point(ball_pos, w.our_goal(), goalie_dist_, sp.goal_width * 0.5 - 0.5);
+    if (!go(ws, act, spot, 0.5, power_)) act.turn_to(ball_pos);
+  }
+
+  void go_home(const WorldView& w, Actions& act, Situation sit, Vec2 ball_pos) {
+    const WorldState& ws = w.state();
+    // In play on, positions follow where the ball will be controlled next, not where it is.
+    Vec2 focus = ball_pos;
+    if (w.is_play_on()) {
+      int step = table_.max_steps();
+      for (int s : {table_.self_steps(), table_.first_teammate().steps, table_.their_steps()})
+        if (s >= 0) step = std::min(step, s);
+      focus = table_.ball_pos_at(step);
+    }
+    Vec2 home = formations_.of(sit).position(w.self().unum, focus);
+    if (offside_clamp_ && ws.offside_line_count < kNeverSeen && home.x > 0 && home.x > ws.offside_line_x - 0.5)
+      home.x = std::max(ws.offside_line_x - 0.5, 0.0);
+    if (w.is_their_set_play()) {
+      // Keep the distance the rules ask at their restarts.
+      const double keep = w.server_params().offside_kick_margin + 0.5;
+      if (home.dist(ball_pos) < keep) home = ball_pos + (home - ball_pos == Vec2{} ? Vec2{-1, 0} : home - ball_pos).with_length(keep);
+    }
+    const bool urgent = ball_pos.x < urgent_x_;
+    const double power = formation::positioning_dash_power(power_, low_power_, w.self().stamina,
+                                                           low_stamina_ * w.server_params().stamina_max, urgent);
+    if (!go(ws, act, home, tolerance_, power)) act.turn_to(ball_pos);
+  }
+
+  /// go_to_point through Actions; false when already there.
+  static bool go(const WorldState& ws, Actions& act, Vec2 target, double tolerance, double power) {
+    CommandSet tmp;
+    skills::GoToPointOptions opt;
+    opt.dist_tolerance = tolerance;
+    opt.max_dash_power = power;
+    if (skills::go_to_point(ws, target, opt, tmp) == skills::GoToResult::Arrived) return false;
+    return skills::forward_body(tmp, act);
+  }
+
+  FormationSet formations_;
+  skills::InterceptTable table_;
+  bool intercept_, block_;
+  double block_dist_, block_max_x_, tackle_prob_;
+  double power_, low_stamina_, low_power_, urgent_x_, tolerance_;
+  bool offside_clamp_;
+  double goalie_dist_, catch_prob_;
+};
+
+}  // namespace
+
+FULLBACK_PLUGIN(move, "formation", FormationMove)
