@@ -22,6 +22,7 @@ class FormationMove final : public MoveBehaviour {
   static constexpr std::array kParams{
       ParamSpec{"formation", "path", "", "formation file (TOML, relative to the role file)"},
       ParamSpec{"intercept", "bool", "true", "the fastest teammate to the ball intercepts it"},
+      ParamSpec{"intercept_margin", "int", "3", "intercept also when up to this many steps slower than the opponents"},
       ParamSpec{"block", "bool", "true", "the nearest defender blocks an opponent that controls the ball"},
       ParamSpec{"block_dist", "double", "2.0", "block point: metres from the threat towards our goal"},
       ParamSpec{"block_max_x", "double", "10", "block only threats with x below this"},
@@ -39,6 +40,7 @@ class FormationMove final : public MoveBehaviour {
   FormationMove(const PluginContext&, const Params& p)
       : formations_(FormationSet::load_file(p.get_path("formation"))),
         intercept_(p.get<bool>("intercept", {.fallback = true})),
+        intercept_margin_(p.get<int>("intercept_margin", {.min = 0, .max = 50, .fallback = 3})),
         block_(p.get<bool>("block", {.fallback = true})),
         block_dist_(p.get<double>("block_dist", {.min = 0.3, .max = 20, .fallback = 2.0})),
         block_max_x_(p.get<double>("block_max_x", {.min = -52.5, .max = 52.5, .fallback = 10})),
@@ -74,7 +76,7 @@ class FormationMove final : public MoveBehaviour {
       return;
     }
     if (w.is_play_on()) {
-      if (intercept_ && self_fastest_teammate() && run_intercept(ws, act)) return;
+      if (intercept_ && self_fastest_teammate() && self_in_time() && run_intercept(ws, act)) return;
       if (block_ && defend(w, act)) return;
     } else if (w.is_our_set_play() && w.self_nearest_to_ball()) {
       // The kicker of our restart walks to the ball; the kick slot takes over once kickable.
@@ -91,6 +93,12 @@ class FormationMove final : public MoveBehaviour {
     if (self < 0) return false;
     const auto mate = table_.first_teammate();
     return !mate.valid() || self <= mate.steps;
+  }
+
+  /// Not hopelessly late: an opponent much faster gets blocked rather than chased.
+  bool self_in_time() const {
+    const int theirs = table_.their_steps();
+    return theirs < 0 || table_.self_steps() <= 3 || table_.self_steps() < theirs + intercept_margin_;
   }
 
   bool run_intercept(const WorldState& ws, Actions& act) {
@@ -175,7 +183,9 @@ class FormationMove final : public MoveBehaviour {
 
   FormationSet formations_;
   skills::InterceptTable table_;
-  bool intercept_, block_;
+  bool intercept_;
+  int intercept_margin_;
+  bool block_;
   double block_dist_, block_max_x_, tackle_prob_;
   double power_, low_stamina_, low_power_, urgent_x_, tolerance_;
   bool offside_clamp_;

@@ -1,0 +1,158 @@
+// The formation move plugin: "this situation -> this decision".
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <variant>
+
+#include <fullback/sdk/geom/angle.h>
+#include <fullback/testkit/run_decision.h>
+
+#include "formation.h"
+#include "move_tactics.h"
+
+FULLBACK_DECLARE_PLUGIN(move, formation);
+
+namespace {
+
+using namespace fullback;
+using testkit::Scenario;
+
+const PluginDescriptor& plugin() { return fullback_plugin_descriptor_move_formation(); }
+const char* kFile = FULLBACK_FORMATIONS_DIR "/default-433.toml";
+
+Params params(const std::string& extra = "") {
+  return testkit::params_for(plugin(), "formation = \"" + std::string(kFile) + "\"\n" + extra, "role.toml");
+}
+
+/// Direction (global) a dash pushes the player: body + dash dir.
+double dash_heading(const Scenario& s, const Dash& d) { return normalize_deg(s.state().self.body + d.dir); }
+
+TEST(FormationMove, FastestTeammateIntercepts) {
+  // Number 7 (home near x = -21 for this ball) is next to the ball; 8 is far away.
+  const auto s = Scenario{}.self(7, {0, 0}, 0.0).ball({5, 0}, {-0.2, 0}).teammate(8, {20, 10}).opponent(9, {25, 0});
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  const auto* dash = std::get_if<Dash>(&d.commands.body);
+  ASSERT_NE(dash, nullptr) << "facing the ball: runs at it";
+  EXPECT_GT(dash->power, 30.0);
+  EXPECT_LT(angle_diff_deg(dash_heading(s, *dash), 0.0), 20.0);
+}
+
+TEST(FormationMove, NonFastestGoesHome) {
+  // Same ball, but teammate 8 stands at it: number 7 heads for its formation home instead.
+  const auto s = Scenario{}.self(7, {0, 0}, 0.0).ball({5, 0}, {-0.2, 0}).teammate(8, {4.6, 0}).opponent(9, {25, 0});
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  const auto set = formation::FormationSet::load_file(kFile);
+  const Vec2 home = set.of(formation::Situation::PlayOn).position(7, {4.6, 0});
+  ASSERT_LT(home.x, -10.0);  // behind: it must turn round, not run at the ball
+  const auto* turn = std::get_if<Turn>(&d.commands.body);
+  ASSERT_NE(turn, nullptr);
+  EXPECT_GT(std::fabs(turn->moment), 90.0);
+  // Already facing home: dashes towards it.
+  const auto s2 = Scenario{}.self(7, {0, 0}, 180.0).ball({5, 0}, {-0.2, 0}).teammate(8, {4.6, 0}).opponent(9, {25, 0});
+  const auto d2 = testkit::run_decision(plugin(), params(), s2);
+  const auto* dash = std::get_if<Dash>(&d2.commands.body);
+  ASSERT_NE(dash, nullptr);
+  EXPECT_LT(angle_diff_deg(dash_heading(s2, *dash), (home - Vec2{0, 0}).dir_deg()), 20.0);
+}
+
+TEST(FormationMove, NearestDefenderBlocksADribblerHeadingToGoal) {
+  // Opponent 9 dribbles at (-25, 5) towards our goal; centre back 3 at (-35, 0) is the nearest.
+  const Vec2 threat{-24.6, 5};
+  const Vec2 block = formation::block_point(threat, {-52.5, 0}, 2.0);
+  EXPECT_LT(block.x, threat.x);
+  const double to_block = (block - Vec2{-35, 0}).dir_deg();
+  auto s = Scenario{}.self(3, {-35, 0}, to_block).ball(threat, {-0.4, 0}).opponent(9, {-25, 5}, false, {-0.4, 0})
+               .teammate(6, {-10, 10}).teammate(2, {-40, -20});
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  const auto* dash = std::get_if<Dash>(&d.commands.body);
+  ASSERT_NE(dash, nullptr) << "runs to the block point, away from its deep home";
+  EXPECT_GT(dash->power, 80.0);
+  EXPECT_LT(angle_diff_deg(dash_heading(s, *dash), to_block), 20.0);
+  // With block = false it goes back to its home (behind it): a turn.
+  const auto d2 = testkit::run_decision(plugin(), params("block = false"), s);
+  EXPECT_TRUE(std::holds_alternative<Turn>(d2.commands.body));
+  // A teammate nearer the dribbler blocks instead; number 3 does not run at it.
+  s.teammate(4, {-27, 4});
+  const auto d3 = testkit::run_decision(plugin(), params(), s);
+  EXPECT_FALSE(std::holds_alternative<Dash>(d3.commands.body) &&
+               angle_diff_deg(dash_heading(s, std::get<Dash>(d3.commands.body)), to_block) < 20.0);
+}
+
+TEST(FormationMove, GoalieCatchesACatchableBall) {
+  const auto s = Scenario{}.self(1, {-48, 0}, 0.0).goalie().ball({-47.2, 0.1}, {-0.6, 0}).opponent(9, {-38, 0});
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  const auto* c = std::get_if<Catch>(&d.commands.body);
+  ASSERT_NE(c, nullptr);
+  EXPECT_LT(std::fabs(c->dir), 20.0);
+}
+
+TEST(FormationMove, GoalieStandsBetweenBallAndGoal) {
+  const Vec2 ball{-30, -15}, goal{-52.5, 0};
+  const Vec2 spot = formation::goalie_point(ball, goal, 3.0, 6.5);
+  EXPECT_NEAR((spot - goal).cross(ball - goal), 0.0, 1e-9);   // on the ball-goal line
+  EXPECT_GT((spot - goal).dot(ball - goal), 0.0);              // towards the ball
+  EXPECT_LE(spot.x, -52.5 + 5.5);
+  // The goalie off its line (at the far post) moves to that spot; the ball is the opponent's.
+  const Vec2 from{-51, 6};
+  const double to_spot = (spot - from).dir_deg();
+  const auto s = Scenario{}.self(1, from, to_spot).goalie().ball(ball).opponent(9, {-30.5, -15}).teammate(5, {-20, 20});
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  const auto* dash = std::get_if<Dash>(&d.commands.body);
+  ASSERT_NE(dash, nullptr);
+  EXPECT_LT(angle_diff_deg(dash_heading(s, *dash), to_spot), 20.0);
+}
+
+TEST(FormationMove, LowStaminaLowersDashPower) {
+  // Number 7 far behind its home, ball deep in their half with teammate 9 on it: not urgent.
+  auto s = Scenario{}.self(7, {-40, 0}, 0.0).ball({30, 0}).teammate(9, {29.5, 0}).opponent(4, {35, 2});
+  const auto rested = testkit::run_decision(plugin(), params(), s);
+  const auto* d1 = std::get_if<Dash>(&rested.commands.body);
+  ASSERT_NE(d1, nullptr);
+  EXPECT_GT(d1->power, 90.0);
+  s.stamina(3000);  // below 0.5 * 8000
+  const auto tired = testkit::run_decision(plugin(), params("low_stamina_power = 40"), s);
+  const auto* d2 = std::get_if<Dash>(&tired.commands.body);
+  ASSERT_NE(d2, nullptr);
+  EXPECT_LE(d2->power, 40.0 + 1e-9);
+  EXPECT_GT(d2->power, 0.0);
+  EXPECT_DOUBLE_EQ(formation::positioning_dash_power(100, 40, 3000, 4000, true), 100.0);  // urgent: full power
+}
+
+TEST(FormationMove, MovesToKickOffPositionInOwnHalf) {
+  const auto s = Scenario{}.self(10, {20, 5}).ball({0, 0}).play_mode(PlayMode::BeforeKickOff);
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  const auto* mv = std::get_if<Move>(&d.commands.body);
+  ASSERT_NE(mv, nullptr);
+  EXPECT_LT(mv->x, 0.0);
+  EXPECT_GT(std::hypot(mv->x, mv->y), 9.15);  // their kick-off formation by default: outside the circle
+}
+
+TEST(FormationMove, KeepsDistanceAtTheirSetPlay) {
+  // Their free kick at (-20, 0): nobody stays inside 9.15 m of the ball.
+  const auto s = Scenario{}.self(7, {-20, 3}, 0.0).ball({-20, 0}).play_mode(PlayMode::FreeKick_r).opponent(9, {-20.5, 0});
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  ASSERT_TRUE(d.commands.has_body());
+  // Whatever the command, it does not head for the ball.
+  if (const auto* dash = std::get_if<Dash>(&d.commands.body)) {
+    EXPECT_GT(angle_diff_deg(dash_heading(s, *dash), -90.0), 45.0);
+  }
+}
+
+void expect_param_error(const std::string& toml, const std::string& part) {
+  const testkit::TestContext ctx;
+  try {
+    testkit::create_plugin(plugin(), testkit::params_for(plugin(), toml, "config/roles/back.toml"), ctx);
+    FAIL() << "expected ParamError for " << toml;
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
+
+TEST(FormationMove, ParameterErrorsAreReported) {
+  expect_param_error("intercept = true", "key 'formation' for move plugin 'formation' is required but missing");
+  expect_param_error("formation = \"missing.toml\"", "missing.toml: formation file cannot be read");
+  expect_param_error(std::string("formation = \"") + kFile + "\"\nblock_dist = -1\n", "config/roles/back.toml:2:");
+  expect_param_error(std::string("formation = \"") + kFile + "\"\ndash_powr = 80\n", "unknown key 'dash_powr'");
+}
+
+}  // namespace
