@@ -142,6 +142,11 @@ class FormationMove final : public MoveBehaviour {
           skills::in_our_penalty_area(table_.self().ball_pos, -1.0) && run_intercept(ws, act))
         return;
     }
+    if (w.is_our_set_play() && w.self_nearest_to_ball() && skills::in_our_penalty_area(ball_pos)) {
+      // Our goal kick or free kick from the hands: the goalie takes it.
+      if (!go(ws, act, ball_pos, w.self_type().kickable_area() * 0.5, power_)) act.turn_to(ball_pos);
+      return;
+    }
     const ServerParams& sp = w.server_params();
     const Vec2 spot = formation::goalie_point(ball_pos, w.our_goal(), goalie_dist_, sp.goal_width * 0.5 - 0.5);
     if (!go(ws, act, spot, 0.5, power_)) act.turn_to(ball_pos);

@@ -102,6 +102,21 @@ TEST(FormationMove, GoalieStandsBetweenBallAndGoal) {
   EXPECT_LT(angle_diff_deg(dash_heading(s, *dash), to_spot), 20.0);
 }
 
+TEST(FormationMove, GoalieTakesOurGoalKickWhenNearest) {
+  // Our goal kick, ball at the goal area corner ahead of the goalie: it walks there; with a
+  // teammate nearer the ball, it stays on its line instead (turning to the ball).
+  auto s = Scenario{}.self(1, {-50, 0}, 0.0).goalie().ball({-47, 9}).play_mode(PlayMode::GoalKick_l).teammate(2, {-36, -20});
+  s.self_info().body = (Vec2{-47, 9} - Vec2{-50, 0}).dir_deg();
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  const auto* dash = std::get_if<Dash>(&d.commands.body);
+  ASSERT_NE(dash, nullptr);
+  EXPECT_LT(angle_diff_deg(dash_heading(s, *dash), s.self_info().body), 20.0);
+  s.teammate(3, {-46.5, 8.5});
+  const auto d2 = testkit::run_decision(plugin(), params(), s);
+  EXPECT_FALSE(std::holds_alternative<Dash>(d2.commands.body) &&
+               angle_diff_deg(dash_heading(s, std::get<Dash>(d2.commands.body)), s.self_info().body) < 20.0);
+}
+
 TEST(FormationMove, LowStaminaLowersDashPower) {
   // Number 7 far behind its home, ball deep in their half with teammate 9 on it: not urgent.
   auto s = Scenario{}.self(7, {-40, 0}, 0.0).ball({30, 0}).teammate(9, {29.5, 0}).opponent(4, {35, 2});
