@@ -25,6 +25,7 @@ class FormationMove final : public MoveBehaviour {
       ParamSpec{"intercept_margin", "int", "3", "intercept also when up to this many steps slower than the opponents"},
       ParamSpec{"block", "bool", "true", "the nearest defender blocks an opponent that controls the ball"},
       ParamSpec{"block_dist", "double", "2.0", "block point: metres from the threat towards our goal"},
+      ParamSpec{"press_dist", "double", "3.0", "a blocker this close to the threat goes for the ball"},
       ParamSpec{"block_max_x", "double", "10", "block only threats with x below this"},
       ParamSpec{"tackle_probability", "double", "0.8", "tackle while blocking when at least this likely"},
       ParamSpec{"dash_power", "double", "100", "dash power when rested or urgent"},
@@ -43,6 +44,7 @@ class FormationMove final : public MoveBehaviour {
         intercept_margin_(p.get<int>("intercept_margin", {.min = 0, .max = 50, .fallback = 3})),
         block_(p.get<bool>("block", {.fallback = true})),
         block_dist_(p.get<double>("block_dist", {.min = 0.3, .max = 20, .fallback = 2.0})),
+        press_dist_(p.get<double>("press_dist", {.min = 0, .max = 20, .fallback = 3.0})),
         block_max_x_(p.get<double>("block_max_x", {.min = -52.5, .max = 52.5, .fallback = 10})),
         tackle_prob_(p.get<double>("tackle_probability", {.min = 0, .max = 1, .fallback = 0.8})),
         power_(p.get<double>("dash_power", {.min = 0, .max = 100, .fallback = 100})),
@@ -126,6 +128,9 @@ class FormationMove final : public MoveBehaviour {
       if (skills::tackle(ws, w.their_goal(), {.min_probability = tackle_prob_}, tmp).ok && skills::forward_body(tmp, act))
         return true;
     }
+    // Goal-side and close: challenge for the ball rather than wait for the dribbler.
+    if (my_dist <= press_dist_ && w.self().pos.dist(w.our_goal()) < threat.dist(w.our_goal()) && run_intercept(ws, act))
+      return true;
     const Vec2 spot = formation::block_point(threat, w.our_goal(), block_dist_);
     if (!go(ws, act, spot, 0.5, power_)) act.turn_to(threat);
     return true;
@@ -191,7 +196,7 @@ class FormationMove final : public MoveBehaviour {
   bool intercept_;
   int intercept_margin_;
   bool block_;
-  double block_dist_, block_max_x_, tackle_prob_;
+  double block_dist_, press_dist_, block_max_x_, tackle_prob_;
   double power_, low_stamina_, low_power_, urgent_x_, tolerance_;
   bool offside_clamp_;
   double goalie_dist_, catch_prob_;

@@ -78,6 +78,19 @@ TEST(FormationMove, NearestDefenderBlocksADribblerHeadingToGoal) {
                angle_diff_deg(dash_heading(s, std::get<Dash>(d3.commands.body)), to_block) < 20.0);
 }
 
+TEST(FormationMove, BlockerGoalSideAndCloseChallengesForTheBall) {
+  // Number 3 already stands on the block point, facing the dribbler: it goes for the ball
+  // (a dash) instead of waiting there (press_dist = 0: it only keeps facing the threat). The
+  // plain "fastest teammate intercepts" rule is off, so only the press can make it run.
+  const Vec2 ball{-24.6, 5};
+  const Vec2 spot = formation::block_point(ball, {-52.5, 0}, 2.0);
+  const auto s = Scenario{}.self(3, spot, (ball - spot).dir_deg()).ball(ball).opponent(9, {-24.2, 5}).teammate(6, {-10, 10});
+  const auto d = testkit::run_decision(plugin(), params("intercept = false"), s);
+  ASSERT_TRUE(std::holds_alternative<Dash>(d.commands.body)) << d.commands.body.index();
+  const auto d2 = testkit::run_decision(plugin(), params("intercept = false\npress_dist = 0"), s);
+  EXPECT_FALSE(std::holds_alternative<Dash>(d2.commands.body));
+}
+
 TEST(FormationMove, GoalieCatchesACatchableBall) {
   const auto s = Scenario{}.self(1, {-48, 0}, 0.0).goalie().ball({-47.2, 0.1}, {-0.6, 0}).opponent(9, {-38, 0});
   const auto d = testkit::run_decision(plugin(), params(), s);
