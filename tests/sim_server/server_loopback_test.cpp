@@ -351,6 +351,21 @@ TEST(ServerLoopback, TrainerAndCoach) {
   EXPECT_EQ(*sg, "(see_global 0 ((g r) 52.5 0) ((g l) -52.5 0) ((b) 0 0 0 0) ((p \"ProtoL\" 1) -3 -37 0 0 0 0))");
   c.send("(say (freeform \"hi\"))");
   EXPECT_EQ(c.recv_until("(ok say", 2000).value_or(""), "(ok say)");
+  // Delivered at the next cycle; without a declared clang range as a placeholder.
+  auto heard = p.recv_until("(hear", 2000);
+  ASSERT_TRUE(heard);
+  EXPECT_NE(heard->find(" online_coach_left (unsupported_clang))"), std::string::npos) << *heard;
+  p.send("(clang (ver 7 8))");
+  EXPECT_EQ(p.recv_until("(ok clang", 2000).value_or(""), "(ok clang (ver 7 8))");
+  EXPECT_EQ(c.recv_until("(clang", 2000).value_or(""), "(clang (ver (p \"ProtoL\" 1) 7 8))");
+  c.send("(say (freeform \"hi\"))");
+  heard = p.recv_until("(hear", 2000);
+  ASSERT_TRUE(heard);
+  EXPECT_NE(heard->find(" online_coach_left (freeform \"hi\"))"), std::string::npos) << *heard;
+  c.send("(team_graphic (0 0 \"8 8 1 1\" \". c None\"))");  // as recorded: too few lines
+  EXPECT_EQ(c.recv_until("(error", 2000).value_or(""), "(error invalid_xpm_data)");
+  c.send("(team_graphic (1 2 \"2 2 1 1\" \". c None\" \"..\" \"..\"))");
+  EXPECT_EQ(c.recv_until("(ok team_graphic", 2000).value_or(""), "(ok team_graphic 1 2)");
   c.send("(foo)");
   EXPECT_EQ(c.recv_until("(error", 2000).value_or(""), "(error unknown_command)");
 }
@@ -416,6 +431,132 @@ TEST(ServerLoopback, NormalModeTimingByeAndReconnect) {
   rs.stop();
   ASSERT_EQ(rs.server().result().disconnects.size(), 1u);
   EXPECT_EQ(rs.server().result().end_reason, "stopped");
+}
+
+}  // namespace
+}  // namespace fullback::sim::server
+
+namespace fullback::sim::server {
+namespace {
+
+TEST(ServerLoopback, HearingCapacityEarAndPartialMessages) {
+  // One listener, two opponents that both say something every cycle: per cycle the listener
+  // hears one opponent message in full; the other is dropped, or arrives as "(hear T opp)"
+  // once partial hearing for opponents is on (physics.md 11).
+  RunningServer rs(make_config({"server::synch_mode=true", "--max-cycles", "30"}));
+  const auto port = rs.server().player_port();
+  int full = 0, partial = 0, after_off = 0, cycles = 0;
+  std::atomic<bool> ready{false};
+  std::thread listener([&] {
+    UdpTestClient c(port);
+    c.send("(init Ears (version 19))");
+    if (!c.recv_until("(ok synch_see)", 3000)) return;
+    ready = true;
+    while (auto m = c.recv(1000)) {
+      if (*m == "(think)") {
+        ++cycles;
+        if (cycles == 8) c.send("(ear (on opp partial))(done)");
+        else if (cycles == 16) c.send("(ear (off opp))(done)");
+        else c.send("(done)");
+      } else if (m->rfind("(hear", 0) == 0 && m->find("referee") == std::string::npos) {
+        if (cycles > 17) ++after_off;
+        else if (m->find(" opp \"") != std::string::npos) ++full;
+        else if (m->find(" opp)") != std::string::npos) ++partial;
+      }
+    }
+  });
+  while (!ready) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  auto speaker = [&](const char* msg) {
+    UdpTestClient c(port);
+    c.send("(init Mouths (version 19))");
+    if (!c.recv_until("(ok synch_see)", 3000)) return;
+    while (auto m = c.recv(1000))
+      if (*m == "(think)") c.send(msg);
+  };
+  std::thread s1(speaker, "(say \"one\")(done)");
+  std::thread s2(speaker, "(say \"two\")(done)");
+  listener.join();
+  s1.join();
+  s2.join();
+  rs.join();
+  EXPECT_GE(cycles, 25);
+  // About one full message per cycle while both speak; partial ones only with partial on.
+  EXPECT_GE(full, 12);
+  EXPECT_LE(full, cycles);
+  EXPECT_GE(partial, 5);
+  EXPECT_LE(partial, 9);
+  EXPECT_EQ(after_off, 0);
+}
+
+}  // namespace
+}  // namespace fullback::sim::server
+
+#include <zlib.h>
+
+namespace fullback::sim::server {
+namespace {
+
+std::string hex_to_bytes(const std::string& hex) {
+  std::string out;
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) out.push_back(static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16)));
+  return out;
+}
+
+/// Each server datagram is its own zlib stream.
+std::string inflate_one(const std::string& bytes) {
+  z_stream z{};
+  inflateInit(&z);
+  std::string out(65536, '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+  z.avail_in = static_cast<uInt>(bytes.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  inflate(&z, Z_SYNC_FLUSH);
+  out.resize(out.size() - z.avail_out);
+  inflateEnd(&z);
+  return out;
+}
+
+TEST(ServerLoopback, CompressionWithTheRecordedClientStream) {
+  RunningServer rs(make_config({}));
+  UdpTestClient c(rs.server().player_port());
+  c.send("(init ProtoL (version 19))");
+  ASSERT_TRUE(c.recv_until("(ok synch_see)", 2000));
+  c.send("(compression 1)");
+  ASSERT_EQ(c.recv_until("(ok compression", 2000).value_or(""), "(ok compression 1)");
+  // The client bytes rcssserver received in protocol/v19_compression.txt: a continuous zlib
+  // stream holding "(turn 30)" and then "(bye)".
+  std::vector<std::string> client_bytes;
+  {
+    std::ifstream f(std::string(FULLBACK_SIM_SERVER_DATA_DIR) + "/v19_compression.txt");
+    for (std::string line; std::getline(f, line);)
+      if (line.rfind("sendx ", 0) == 0) client_bytes.push_back(hex_to_bytes(line.substr(6)));
+  }
+  ASSERT_EQ(client_bytes.size(), 2u);
+  int compressed = 0;
+  bool turned = false;
+  bool sent_turn = false;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(3000);
+  while (std::chrono::steady_clock::now() < end && !turned) {
+    auto m = c.recv(500);
+    if (!m) continue;
+    ASSERT_GE(m->size(), 2u);
+    EXPECT_EQ(static_cast<unsigned char>((*m)[0]), 0x78);  // zlib header of each datagram
+    const std::string text = inflate_one(*m);
+    ASSERT_FALSE(text.empty());
+    EXPECT_EQ(text.back(), '\0');
+    ++compressed;
+    if (!sent_turn) { c.send_raw(client_bytes[0]); sent_turn = true; }
+    if (text.rfind("(sense_body", 0) == 0 && text.find("(turn 1)") != std::string::npos) turned = true;
+  }
+  EXPECT_GT(compressed, 2);
+  EXPECT_TRUE(turned);
+  c.send_raw(client_bytes[1]);  // (bye)
+  while (c.recv(150)) {}
+  c.send_raw(client_bytes[1]);
+  EXPECT_FALSE(c.recv(300).has_value());
+  rs.stop();
+  ASSERT_EQ(rs.server().result().disconnects.size(), 1u);
 }
 
 }  // namespace
