@@ -52,7 +52,8 @@ target_compile_definitions(plugin_host_test PRIVATE
   FULLBACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FULLBACK_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/plugins")
 add_dependencies(plugin_host_test ${fixture_targets}
-  fullback-move-starter_positioning fullback-kick-starter_kick fullback-view-starter_view fullback-predictor-linear)
+  fullback-move-starter_positioning fullback-kick-starter_kick fullback-view-starter_view fullback-predictor-linear
+  fullback-move-formation fullback-kick-chain fullback-view-tactical)
 gtest_discover_tests(plugin_host_test)
 
 # The team launcher, with a fake player that records its arguments.

@@ -43,6 +43,7 @@ TEST(ShippedTeam, PaperModesDifferOnlyInWorlds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Config, ShippedTeam,
-                         ::testing::Values("starter", "paper-noisy", "paper-kick-fullstate", "paper-fullstate"));
+                         ::testing::Values("starter", "default", "paper-noisy", "paper-kick-fullstate",
+                                           "paper-fullstate"));
 
 }  // namespace
