@@ -1,5 +1,7 @@
 #include <fullback/agent/udp_client.h>
 
+#include <poll.h>
+
 #include <chrono>
 #include <csignal>
 #include <string>
@@ -87,17 +89,12 @@ UdpClient::Recv UdpClient::receive(std::span<char> buf, std::size_t& size, doubl
     }
     const auto now = clock::now();
     if (now >= deadline) return Recv::Timeout;
-    bool readable = false;
-    impl_->socket.async_wait(udp::socket::wait_read, [&readable](const boost::system::error_code& wec) {
-      if (!wec) readable = true;
-    });
-    impl_->io.restart();
-    impl_->io.run_one_for(deadline - now);
-    if (!readable) {
-      impl_->socket.cancel(ec);
-      impl_->io.restart();
-      impl_->io.poll();  // let the cancelled wait finish while `readable` still lives
-    }
+    // A plain poll(2): an Asio async_wait would allocate its operation now and then, and the
+    // loop must not allocate once warm. A signal interrupts poll (EINTR); the top of the loop
+    // then delivers it through io.poll().
+    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - now).count();
+    pollfd p{impl_->socket.native_handle(), POLLIN, 0};
+    ::poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
   }
 }
 
