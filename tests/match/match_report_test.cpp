@@ -46,6 +46,14 @@ TEST(Report, JsonHasTheSummaryAndEscapedReasons) {
   EXPECT_NE(j.find("\"invalid_reason\": \"timeout \\\"x\\\"\""), std::string::npos) << j;
 }
 
+TEST(Report, RatesWithoutTrialsAreNotAvailable) {
+  MatchResult draw;
+  draw.valid = true;
+  std::ostringstream out;
+  write_console_table(out, {"A", "B", "fullback-sim", 30}, summarize({draw}));
+  EXPECT_NE(out.str().find("expected win rate       n/a"), std::string::npos) << out.str();
+}
+
 TEST(Report, MarkdownTableRow) {
   std::vector<MatchResult> rs;
   const MatchSummary s = sample(rs);

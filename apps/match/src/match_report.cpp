@@ -60,6 +60,7 @@ std::string json_proportion(const Proportion& p) {
 }
 
 std::string interval(const Proportion& p) {
+  if (p.trials == 0) return "n/a";
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.1f%% [%.1f%%, %.1f%%]", 100.0 * p.value, 100.0 * p.ci_low, 100.0 * p.ci_high);
   return buf;
