@@ -23,6 +23,10 @@ TEST(ServerOutput, ReadsTheLastScoreAndDisconnects) {
   EXPECT_EQ(o.right_goals, 2);
   EXPECT_EQ(o.disconnects, 1);
   EXPECT_FALSE(parse_server_output("Segmentation fault\n", o));
+  EXPECT_FALSE(parse_server_output("Score: x - 1\nScore: 2 -\n", o));
+  EXPECT_TRUE(parse_server_output("Score:4-1", o));
+  EXPECT_EQ(o.left_goals, 4);
+  EXPECT_EQ(o.right_goals, 1);
 }
 
 TEST(RunSeries, PlaysMatchesInParallelAndMapsSides) {

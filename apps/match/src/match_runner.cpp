@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -48,20 +47,44 @@ std::string expand_placeholders(std::string_view cmd, std::string_view host, int
   return out;
 }
 
+namespace {
+
+/// Reads "Score: <a> - <b>" from a line (spaces optional around the dash); false if absent.
+bool parse_score_line(std::string_view line, int& left, int& right) {
+  const std::size_t at = line.find("Score:");
+  if (at == std::string_view::npos) return false;
+  std::size_t i = at + 6;
+  auto skip_spaces = [&] { while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i; };
+  auto number = [&](int& v) {
+    skip_spaces();
+    const std::size_t begin = i;
+    v = 0;
+    while (i < line.size() && line[i] >= '0' && line[i] <= '9' && i - begin < 6) v = v * 10 + (line[i++] - '0');
+    return i > begin;
+  };
+  if (!number(left)) return false;
+  skip_spaces();
+  if (i >= line.size() || line[i] != '-') return false;
+  ++i;
+  return number(right);
+}
+
+}  // namespace
+
 bool parse_server_output(std::string_view text, ServerOutcome& out) {
-  static const std::regex score_re(R"(Score:\s*(\d+)\s*-\s*(\d+))");
   bool found = false;
-  std::istringstream in{std::string(text)};
-  std::string line;
   out.disconnects = 0;
-  while (std::getline(in, line)) {
-    std::smatch m;
-    if (std::regex_search(line, m, score_re)) {
-      out.left_goals = std::stoi(m[1]);
-      out.right_goals = std::stoi(m[2]);
+  while (!text.empty()) {
+    const std::size_t nl = text.find('\n');
+    const std::string_view line = text.substr(0, nl);
+    text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
+    int l = 0, r = 0;
+    if (parse_score_line(line, l, r)) {
+      out.left_goals = l;
+      out.right_goals = r;
       found = true;
     }
-    if (line.find("disconnected") != std::string::npos) ++out.disconnects;
+    if (line.find("disconnected") != std::string_view::npos) ++out.disconnects;
   }
   return found;
 }
