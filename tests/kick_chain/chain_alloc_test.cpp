@@ -12,6 +12,10 @@ namespace {
 std::atomic<long> g_allocs{0};  // test-only instrumentation
 }
 
+// GCC 12 pairs the inlined sized delete with gtest's allocation and warns; both sides are ours.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void* operator new(std::size_t n) {
   g_allocs.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n ? n : 1)) return p;

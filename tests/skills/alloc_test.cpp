@@ -15,6 +15,10 @@ namespace {
 std::atomic<long> g_news{0};  // test instrumentation only
 }
 
+// GCC 12 pairs the inlined sized delete with gtest's allocation and warns; both sides are ours.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void* operator new(std::size_t n) {
   g_news.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n ? n : 1)) return p;
