@@ -167,6 +167,53 @@ struct WorldDefaults {
   SourcePos pos[3];
 };
 
+// [coach]: read after [roles] and [players], so that role names and shirt numbers can be checked.
+void read_coach(const toml::table& t, const std::string& file, TeamConfig& cfg) {
+  TableReader r(t, file, "[coach]");
+  CoachConfig& c = cfg.coach;
+  c.pos = r.pos();
+  c.enabled = r.opt<bool>("enabled", "true or false").value_or(c.enabled);
+  if (const toml::table* w = r.table("wants")) {
+    std::string role_names;
+    for (const auto& [name, role] : cfg.roles) role_names += (role_names.empty() ? "" : ", ") + name;
+    for (const auto& [k, n] : *w) {
+      const std::string role(k.str());
+      const SourcePos at = pos_of(n, file);
+      if (!cfg.roles.count(role)) fail(at, "[coach.wants] names role '" + role + "', which is not in [roles] (known: " + role_names + ")");
+      const auto v = n.value_exact<std::string>();
+      if (!v || (*v != "speed" && *v != "stamina" && *v != "default"))
+        fail(at, "[coach.wants] " + role + " must be \"speed\", \"stamina\" or \"default\"");
+      c.wants[role] = *v == "speed" ? CoachWant::Speed : *v == "stamina" ? CoachWant::Stamina : CoachWant::Default;
+    }
+  }
+  if (const toml::array* a = r.array("order")) {
+    for (const auto& el : *a) {
+      const auto u = el.value_exact<std::int64_t>();
+      if (!u || *u < 1 || *u > 11) fail(pos_of(el, file), "[coach] order must hold shirt numbers 1..11");
+      if (std::find(c.order.begin(), c.order.end(), static_cast<int>(*u)) != c.order.end())
+        fail(pos_of(el, file), "[coach] order lists " + std::to_string(*u) + " twice");
+      c.order.push_back(static_cast<int>(*u));
+    }
+  }
+  const auto number = [&](std::string_view key, double& dst, double lo, double hi, const char* range) {
+    if (auto v = r.opt<double>(key, "a number")) {
+      if (!(*v >= lo && *v <= hi)) fail(r.pos(*t.get(key)), "[coach] " + std::string(key) + " must be " + range);
+      dst = *v;
+    }
+  };
+  number("speed_tolerance", c.speed_tolerance, 0.0, 1.0, "in [0, 1] (m/cycle)");
+  number("stamina_weight", c.stamina_weight, 0.0, 100.0, "in [0, 100]");
+  number("kick_weight", c.kick_weight, 0.0, 100.0, "in [0, 100]");
+  number("speed_weight", c.speed_weight, 0.0, 100.0, "in [0, 100]");
+  c.substitute_tired = r.opt<bool>("substitute_tired", "true or false").value_or(c.substitute_tired);
+  number("tired_distance", c.tired_distance, 1.0, 1e6, "in [1, 1e6] (metres)");
+  if (auto v = r.opt<std::int64_t>("substitute_from_cycle", "an integer")) {
+    if (*v < 0 || *v > 1000000) fail(r.pos(*t.get("substitute_from_cycle")), "[coach] substitute_from_cycle must be in [0, 1000000]");
+    c.substitute_from_cycle = static_cast<int>(*v);
+  }
+  r.finish();
+}
+
 std::string resolve_plugin(const std::string& plugin, const std::string& file) {
   if (plugin.find('/') == std::string::npos) return plugin;
   const fs::path p(plugin);
@@ -344,6 +391,7 @@ TeamConfig load_team_config(const fs::path& path) {
   int goalies = 0;
   for (const auto& p : cfg.players) goalies += cfg.roles.at(p.role).goalie ? 1 : 0;
   if (goalies != 1) fail(pos_of(*players, file), "exactly one player must have a goalie role (goalie = true), found " + std::to_string(goalies));
+  if (const toml::table* t = r.table("coach")) read_coach(*t, file, cfg);
   r.finish();
   return cfg;
 }

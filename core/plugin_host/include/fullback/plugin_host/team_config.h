@@ -5,6 +5,7 @@
 // on, plus named predictors. Every error names file:line:column.
 #include <filesystem>
 #include <map>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -54,6 +55,30 @@ struct PlayerConfig {
   SourcePos pos;
 };
 
+/// What a role's players want from their heterogeneous type (read by the online coach).
+enum class CoachWant : std::uint8_t {
+  Speed,    ///< the fastest real top speed (forwards, wings)
+  Stamina,  ///< the best stamina-per-metre / kick-reach trade-off (defenders, midfielders)
+  Default,  ///< type 0 (the goalie)
+};
+
+/// The optional [coach] section: whether fullback-team starts the online coach, and how the
+/// coach gives player types to roles. Absent keys keep these defaults.
+struct CoachConfig {
+  bool enabled = true;                       ///< fullback-team starts fullback-coach
+  SourcePos pos;                             ///< the [coach] table (empty when absent)
+  std::map<std::string, CoachWant> wants;    ///< role name -> want ([coach.wants]); unlisted: goalie
+                                             ///< roles Default, the others Stamina
+  std::vector<int> order;                    ///< shirt numbers that choose first; the rest by number
+  double speed_tolerance = 0.01;             ///< top speeds this close (m/cycle) count as equal
+  double stamina_weight = 1.0;               ///< the Stamina want's score: stamina per metre,
+  double kick_weight = 0.5;                  ///< kickable area
+  double speed_weight = 0.5;                 ///< and real top speed (each normalised over the types)
+  bool substitute_tired = true;              ///< substitute tired players at goals / half time
+  double tired_distance = 1500.0;            ///< metres run since the last change that count as tired
+  int substitute_from_cycle = 3000;          ///< no tired substitutions before this cycle
+};
+
 struct TeamConfig {
   std::filesystem::path file;
   std::string team_name = "Fullback";
@@ -67,6 +92,7 @@ struct TeamConfig {
   bool unload_plugins = false;
   std::filesystem::path log_dir;                    ///< resolved; empty = no log files
   std::string log_level = "info";
+  CoachConfig coach;
 
   const PlayerConfig& player(int unum) const;
   const RoleConfig& role_of(int unum) const;
