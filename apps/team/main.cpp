@@ -2,9 +2,12 @@
 // start.sh). Each player gets: --team-config FILE --team T --host H --port P --version V, the
 // goalie also --goalie, and --log-dir/--log-level when the team file sets [log] dir. The player
 // takes its role from the number the server assigns, which follows this start order.
+// After the players it starts the online coach fullback-coach (--team-config FILE --team T
+// --host H --port COACH_PORT), unless --no-coach or the team file's [coach] enabled = false.
 //
 //   fullback-team --team config/teams/starter.toml [--host H] [--port P] [--team-name N] [-n NUM]
-//                 [--player PATH] [--interval-ms MS] [--dry-run] [-- extra player args]
+//                 [--player PATH] [--coach PATH] [--no-coach] [--interval-ms MS] [--dry-run]
+//                 [-- extra player args]
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -27,7 +30,8 @@ namespace fs = std::filesystem;
 
 struct Options {
   fs::path team_file;
-  std::string host, team_name, player;
+  std::string host, team_name, player, coach;
+  bool no_coach = false;
   int port = 0;
   int count = 11;
   int interval_ms = 100;
@@ -37,9 +41,12 @@ struct Options {
 
 int usage(std::ostream& os, int code) {
   os << "usage: fullback-team --team FILE [--host H] [--port P] [--team-name N] [-n NUM]\n"
-        "                     [--player PATH] [--interval-ms MS] [--dry-run] [-- player args...]\n"
-        "  Starts the first NUM players (default 11) of the team file, goalie first. --host, --port\n"
-        "  and --team-name override the team file. --dry-run prints the commands only.\n";
+        "                     [--player PATH] [--coach PATH] [--no-coach] [--interval-ms MS] [--dry-run]\n"
+        "                     [-- player args...]\n"
+        "  Starts the first NUM players (default 11) of the team file, goalie first, then the online\n"
+        "  coach (fullback-coach; not with --no-coach or [coach] enabled = false). --host, --port\n"
+        "  and --team-name override the team file (the coach then uses port + 2). --dry-run prints\n"
+        "  the commands only.\n";
   return code;
 }
 
@@ -54,6 +61,28 @@ std::string find_player(const Options& o, const char* argv0) {
   for (const fs::path& c : {self.parent_path() / "fullback-player", self.parent_path() / "../bin/fullback-player"})
     if (fs::exists(c, ec)) return fs::weakly_canonical(c).string();
   return "fullback-player";
+}
+
+// The coach program: --coach, $FULLBACK_COACH, next to this program, else fullback-coach on
+// PATH; empty when there is none (a build without the coach still starts its players).
+std::string find_coach(const Options& o, const char* argv0) {
+  if (!o.coach.empty()) return o.coach;
+  if (const char* env = std::getenv("FULLBACK_COACH"); env && *env) return env;
+  std::error_code ec;
+  fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) self = fs::absolute(argv0);
+  for (const fs::path& c : {self.parent_path() / "fullback-coach", self.parent_path() / "../bin/fullback-coach"})
+    if (fs::exists(c, ec)) return fs::weakly_canonical(c).string();
+  if (const char* path = std::getenv("PATH")) {
+    std::string dirs = path;
+    for (std::size_t b = 0, e; b <= dirs.size(); b = e + 1) {
+      e = dirs.find(':', b);
+      if (e == std::string::npos) e = dirs.size();
+      const fs::path c = fs::path(dirs.substr(b, e - b)) / "fullback-coach";
+      if (e > b && fs::exists(c, ec)) return c.string();
+    }
+  }
+  return {};
 }
 
 bool parse_int(const std::string& s, int& out) {
@@ -83,6 +112,8 @@ int main(int argc, char** argv) {
     else if (a == "--team-name") o.team_name = value();
     else if (a == "-n" || a == "--number") { if (!parse_int(value(), o.count)) return usage(std::cerr, 2); }
     else if (a == "--player") o.player = value();
+    else if (a == "--coach") o.coach = value();
+    else if (a == "--no-coach") o.no_coach = true;
     else if (a == "--interval-ms") { if (!parse_int(value(), o.interval_ms)) return usage(std::cerr, 2); }
     else if (a == "--dry-run") o.dry_run = true;
     else if (a == "--help") return usage(std::cout, 0);
@@ -113,6 +144,31 @@ int main(int argc, char** argv) {
   sigaddset(&sigs, SIGCHLD);
   if (!o.dry_run) sigprocmask(SIG_BLOCK, &sigs, nullptr);
 
+  // Starts one program; 0 for a dry run (the command is printed), -1 when fork failed.
+  const auto launch = [&](std::vector<std::string>& args) -> pid_t {
+    if (o.dry_run) {
+      for (std::size_t i = 0; i < args.size(); ++i) std::cout << (i ? " " : "") << args[i];
+      std::cout << "\n";
+      return 0;
+    }
+    pid_t pid = fork();
+    for (int retry = 0; pid < 0 && errno == EAGAIN && retry < 20; ++retry) {  // busy machine: try again
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      pid = fork();
+    }
+    if (pid < 0) { std::perror("fullback-team: fork"); return -1; }
+    if (pid == 0) {
+      sigprocmask(SIG_UNBLOCK, &sigs, nullptr);
+      std::vector<char*> cargs;
+      for (auto& s : args) cargs.push_back(s.data());
+      cargs.push_back(nullptr);
+      execvp(cargs[0], cargs.data());
+      std::cerr << "fullback-team: cannot start " << args[0] << ": " << std::strerror(errno) << "\n";
+      _exit(127);
+    }
+    return pid;
+  };
+
   std::vector<pid_t> children;
   const auto order = cfg.start_order();
   for (int k = 0; k < o.count; ++k) {
@@ -126,29 +182,29 @@ int main(int argc, char** argv) {
       args.insert(args.end(), {"--log-dir", cfg.log_dir.string(), "--log-level", cfg.log_level});
     }
     args.insert(args.end(), o.extra.begin(), o.extra.end());
-    if (o.dry_run) {
-      for (std::size_t i = 0; i < args.size(); ++i) std::cout << (i ? " " : "") << args[i];
-      std::cout << "\n";
-      continue;
-    }
-    pid_t pid = fork();
-    for (int retry = 0; pid < 0 && errno == EAGAIN && retry < 20; ++retry) {  // busy machine: try again
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      pid = fork();
-    }
-    if (pid < 0) { std::perror("fullback-team: fork"); break; }
-    if (pid == 0) {
-      sigprocmask(SIG_UNBLOCK, &sigs, nullptr);
-      std::vector<char*> cargs;
-      for (auto& s : args) cargs.push_back(s.data());
-      cargs.push_back(nullptr);
-      execvp(cargs[0], cargs.data());
-      std::cerr << "fullback-team: cannot start " << args[0] << ": " << std::strerror(errno) << "\n";
-      _exit(127);
-    }
+    const pid_t pid = launch(args);
+    if (pid == 0) continue;  // dry run
+    if (pid < 0) break;
     children.push_back(pid);
     std::cerr << "fullback-team: started player " << unum << " (" << cfg.player(unum).role << "), pid " << pid << "\n";
     if (k + 1 < o.count) std::this_thread::sleep_for(std::chrono::milliseconds(o.interval_ms));
+  }
+  pid_t coach_pid = -1;
+  if (!o.no_coach && cfg.coach.enabled) {
+    const int coach_port = o.port ? o.port + 2 : cfg.coach_port;
+    std::vector<std::string> args{find_coach(o, argv[0]), "--team-config", team_file, "--team", team_name,
+                                  "--host", host, "--port", std::to_string(coach_port)};
+    if (args[0].empty()) {
+      std::cerr << "fullback-team: fullback-coach not found (build it, or pass --coach PATH / --no-coach); "
+                   "the team plays without its online coach\n";
+    } else {
+      if (!o.dry_run) std::this_thread::sleep_for(std::chrono::milliseconds(o.interval_ms));  // after the last player
+      if (const pid_t pid = launch(args); pid > 0) {
+        children.push_back(pid);
+        coach_pid = pid;
+        std::cerr << "fullback-team: started the coach, pid " << pid << "\n";
+      }
+    }
   }
   if (o.dry_run) return 0;
 
@@ -167,7 +223,7 @@ int main(int argc, char** argv) {
       --alive;
       if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
         ++failures;
-        std::cerr << "fullback-team: player pid " << done << " ended with "
+        std::cerr << "fullback-team: " << (done == coach_pid ? "coach" : "player") << " pid " << done << " ended with "
                   << (WIFEXITED(status) ? "exit code " + std::to_string(WEXITSTATUS(status))
                                         : "signal " + std::to_string(WTERMSIG(status)))
                   << "\n";

@@ -4,7 +4,19 @@
 add_executable(coach_test
   type_profile_test.cpp
   type_choice_test.cpp
+  substitution_ledger_test.cpp
+  online_coach_test.cpp
+  coach_config_test.cpp
 )
 target_link_libraries(coach_test PRIVATE fullback_coach fullback_warnings GTest::gtest_main)
 target_compile_definitions(coach_test PRIVATE FULLBACK_COACH_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/coach")
 gtest_discover_tests(coach_test DISCOVERY_TIMEOUT 30)
+
+# Runs the fullback-coach binary against the simulator's server in this process.
+if(TARGET fullback-coach AND TARGET fullback_sim_server)
+  add_executable(coach_loopback_test coach_loopback_test.cpp)
+  target_link_libraries(coach_loopback_test PRIVATE fullback_coach fullback_sim_server fullback_world fullback_warnings GTest::gtest_main)
+  target_compile_definitions(coach_loopback_test PRIVATE FULLBACK_COACH_BIN="$<TARGET_FILE:fullback-coach>")
+  add_dependencies(coach_loopback_test fullback-coach)
+  gtest_discover_tests(coach_loopback_test DISCOVERY_TIMEOUT 30)
+endif()

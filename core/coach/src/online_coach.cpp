@@ -45,6 +45,7 @@ void OnlineCoach::on_message(MessageType type, const protocol::Decoder& d) {
       if (h.sender != protocol::HearMessage::Sender::Referee || !h.has_play_mode) break;
       mode_ = h.play_mode;
       if (h.time >= 0) time_ = std::max(time_, h.time);
+      ledger_.on_time(time_);
       if (mode_ == PlayMode::TimeOver) game_over_ = true;
       break;
     }
@@ -138,7 +139,7 @@ std::vector<TypeRequest> OnlineCoach::decide() {
       const int t = plan_[i];
       if (t < 0 || gave_up_[i] || pending_for(u)) continue;
       if (ledger_.substituted(u) && ledger_.type_of(u) == t) continue;
-      if (seen_global_ && !ledger_.present(u)) continue;
+      if (seen_global_ ? !ledger_.present(u) : absent_[i]) continue;
       SubstitutionLedger probe = ledger_;
       if (!seen_global_) probe.set_present(u, true);
       if (probe.check(u, t, mode_, time_) != Refusal::None) continue;
@@ -211,7 +212,10 @@ void OnlineCoach::on_answer(bool ok, std::string_view what, std::string_view res
   }
   ++refused_;
   const Refusal why = refusal_from_reply(what);
-  if (why == Refusal::NoSuchPlayer) ledger_.set_present(r.unum, false);  // asked again when it shows up
+  if (why == Refusal::NoSuchPlayer) {  // asked again when see_global shows it
+    ledger_.set_present(r.unum, false);
+    absent_[i] = true;
+  }
   else if (!r.tired) gave_up_[i] = true;
   lines_.push_back(head + describe(r) + " refused (" + std::string(what) + ")");
 }

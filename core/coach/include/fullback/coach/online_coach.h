@@ -70,6 +70,7 @@ class OnlineCoach {
   SubstitutionLedger ledger_;
   std::array<int, 12> plan_{};
   std::array<bool, 12> gave_up_{};     ///< first assignment refused for good
+  std::array<bool, 12> absent_{};      ///< no_such_player before any see_global
   bool seen_global_ = false;
   int time_ = 0;
   PlayMode mode_ = PlayMode::BeforeKickOff;
