@@ -6,7 +6,8 @@
 # Environment: HALF (half length in seconds, default 30 = 2x300 cycles), PORT (default 6000),
 # SYNCH (true/false, default true), PLAYERS (per team, default 11), OUT (log dir, default a
 # temp dir), LEFT/RIGHT (team names), SERVER_ARGS (extra server::name=value options),
-# LEFT_ARGS/RIGHT_ARGS (extra fullback-player options for each team, e.g. --team-config FILE).
+# LEFT_ARGS/RIGHT_ARGS (extra fullback-player options for each team, e.g. --team-config FILE),
+# COACH (true/false, default true: each team's online coach, fullback-coach when it is built).
 set -uo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -18,6 +19,8 @@ synch="${SYNCH:-true}"
 players="${PLAYERS:-11}"
 left="${LEFT:-FullbackL}"
 right="${RIGHT:-FullbackR}"
+coach_arg=()
+[ "${COACH:-true}" = true ] && coach_arg=(--coach)
 
 player="$build/bin/fullback-player"
 [ -x "$player" ] || player="$(find "$build" -name fullback-player -type f -perm -u+x 2>/dev/null | head -1)"
@@ -64,10 +67,10 @@ trap 'kill -INT $server_pid 2>/dev/null' INT TERM
 
 # Wait for the server's player port to take datagrams before the teams come.
 sleep 0.5
-"$here/start-team.sh" -p "$port" -t "$left" -n "$players" -b "$player" -l "$out/left" ${LEFT_ARGS:-} >"$out/left.out" 2>&1 &
+"$here/start-team.sh" -p "$port" -t "$left" -n "$players" -b "$player" -l "$out/left" "${coach_arg[@]}" ${LEFT_ARGS:-} >"$out/left.out" 2>&1 &
 left_pid=$!
 sleep 1.5   # the left team connects first and gets side l
-"$here/start-team.sh" -p "$port" -t "$right" -n "$players" -b "$player" -l "$out/right" ${RIGHT_ARGS:-} >"$out/right.out" 2>&1 &
+"$here/start-team.sh" -p "$port" -t "$right" -n "$players" -b "$player" -l "$out/right" "${coach_arg[@]}" ${RIGHT_ARGS:-} >"$out/right.out" 2>&1 &
 right_pid=$!
 
 wait "$server_pid"
@@ -80,7 +83,7 @@ kill -TERM "$left_pid" "$right_pid" 2>/dev/null
 wait "$left_pid" 2>/dev/null
 wait "$right_pid" 2>/dev/null
 
-cat "$out/left.out" "$out/right.out" | grep '^fullback-player' || true
+cat "$out/left.out" "$out/right.out" | grep -E '^fullback-(player|coach)' || true
 score="$(grep -E 'Score: *[0-9]+ *- *[0-9]+' "$out/server.log" | tail -1 | sed -E 's/.*Score: *([0-9]+) *- *([0-9]+).*/\1 \2/')"
 if [ -z "$score" ]; then
   echo "play-match: the server ended (code $server_rc) without a final score; see $out/server.log" >&2

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Starts one team of fullback-players (like helios-base's start.sh): the goalie first, then,
-# once the goalie has its init reply, the other players at once; optionally the online coach.
+# once the goalie has its init reply, the other players at once; optionally the online coach
+# (fullback-coach next to the player binary, given the players' --team-config if any; else the
+# minimal coach of fullback-player --coach).
 # Logs go to a directory; the script waits for all of them and forwards SIGINT/SIGTERM.
 #
 #   start-team.sh [-h HOST] [-p PORT] [-t TEAM] [-n NUM_PLAYERS] [--goalie-first|--no-goalie]
@@ -83,9 +85,18 @@ if [ "$goalie" = 1 ]; then
 fi
 for i in $(seq "$first" "$num"); do start_player "$i"; done
 if [ "$coach" = 1 ]; then
-  sleep 0.3
-  "$bin" --coach --host "$host" --port "$coach_port" --team "$team" --log-dir "$logdir" \
-    >"$logdir/coach.out" 2>"$logdir/coach.err" &
+  coach_bin="${FULLBACK_COACH:-$(dirname "$bin")/fullback-coach}"
+  if [ -x "$coach_bin" ]; then
+    team_config=()
+    for ((i = 0; i < ${#extra[@]}; i++)); do
+      [ "${extra[$i]}" = --team-config ] && [ $((i + 1)) -lt ${#extra[@]} ] && team_config=(--team-config "${extra[$((i + 1))]}")
+    done
+    "$coach_bin" "${team_config[@]}" --host "$host" --port "$coach_port" --team "$team" \
+      >"$logdir/coach.out" 2>"$logdir/coach.err" &
+  else
+    "$bin" --coach --host "$host" --port "$coach_port" --team "$team" --log-dir "$logdir" \
+      >"$logdir/coach.out" 2>"$logdir/coach.err" &
+  fi
   pids+=($!)
 fi
 

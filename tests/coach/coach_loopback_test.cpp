@@ -209,5 +209,50 @@ TEST(CoachLoopback, SimAcceptsTheCoachsChangesAndThePlayerTakesItsNewType) {
   fs::remove_all(dir);
 }
 
+std::vector<std::string> replies(Udp& c, int ms) {
+  std::vector<std::string> out;
+  while (auto m = c.recv(ms))
+    if (m->rfind("(see_global", 0) != 0 && m->rfind("(hear", 0) != 0) out.push_back(*m);
+  return out;
+}
+
+bool has(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+
+// The limits rcssserver 19 puts on online-coach substitutions (protocol.md §11, physics.md §14.2).
+TEST(CoachLoopback, SimKeepsTheServersTypeLimits) {
+  sim::server::Server server(server_config());
+  std::string error;
+  ASSERT_TRUE(server.open(error)) << error;
+  std::thread run([&] { server.run(); });
+  Player a(server.player_port(), "LimitT", true);
+  Player b(server.player_port(), "LimitT", false);
+  a.pump(200);
+  b.pump(200);
+  Udp coach(server.coach_port());
+  coach.send("(init LimitT (version 19))");
+  auto r = replies(coach, 300);
+  ASSERT_FALSE(r.empty());
+  EXPECT_EQ(r.front(), "(init l ok)");
+  coach.send("(change_player_type 1 3)");
+  r = replies(coach, 200);
+  EXPECT_TRUE(has(r, "(ok change_player_type 1 3)"));
+  EXPECT_TRUE(has(r, "(change_player_type 1 3)"));
+  coach.send("(change_player_type 2 3)");  // pt_max 1: player 1 has type 3
+  EXPECT_TRUE(has(replies(coach, 200), "(warning max_of_that_type_on_field)"));
+  coach.send("(change_player_type 1 3)");  // his own type again is fine
+  EXPECT_TRUE(has(replies(coach, 200), "(ok change_player_type 1 3)"));
+  coach.send("(change_player_type 2 18)");
+  EXPECT_TRUE(has(replies(coach, 200), "(error out_of_range_player_type)"));
+  coach.send("(change_player_type 9 4)");
+  EXPECT_TRUE(has(replies(coach, 200), "(warning no_such_player)"));
+  coach.send("(change_player_type 2 0)");  // type 0 counts too (allow_mult_default_type is off)
+  EXPECT_TRUE(has(replies(coach, 200), "(ok change_player_type 2 0)"));
+  coach.send("(change_player_type 1 0)");
+  EXPECT_TRUE(has(replies(coach, 200), "(warning max_of_that_type_on_field)"));
+  coach.send("(bye)");
+  server.request_stop();
+  run.join();
+}
+
 }  // namespace
 }  // namespace fullback::coach

@@ -121,12 +121,12 @@ TEST(TypeChoice, StaminaScoreRisesWithEachOfItsParts) {
 
 TEST(TypeChoice, PtMaxTwoLetsTwoPlayersShareTheFastestType) {
   const auto rec = test::recorded_types("v19_olcoach.txt");
-  const CoachSettings s = default_settings("T");
-  const auto plan = plan_types(rec.profiles, budget(18, 2), s.choice);
+  const auto plan = plan_types(rec.profiles, budget(18, 2), helios_like());
   std::map<int, int> count;
   for (int u = 1; u <= 11; ++u) ++count[plan[static_cast<std::size_t>(u)]];
   for (const auto& [t, n] : count) EXPECT_LE(n, 2) << "type " << t;
-  EXPECT_EQ(plan[11], plan[10]);  // the two first choosers both want speed: the same best type
+  EXPECT_EQ(plan[11], plan[2]);  // the two first field choosers both want speed: the same best type
+  EXPECT_NE(plan[3], plan[11]);
 }
 
 TEST(TypeChoice, TypeZeroForEveryDefaultPlayerOnlyWithAllowMultDefaultType) {
@@ -148,6 +148,11 @@ TEST(TypeChoice, NoTypeLeftGivesMinusOne) {
   // Profiles not indexed by id are refused, not misread.
   std::vector<TypeProfile> shuffled(rec.profiles.rbegin(), rec.profiles.rend());
   EXPECT_EQ(choose_type(TypeWant::Speed, shuffled, budget(18, 1), s), -1);
+}
+
+TEST(TypeChoice, DefaultOrderTakesTurnsBetweenSpeedAndStaminaPlayers) {
+  const CoachSettings s = default_settings("T");
+  EXPECT_EQ(s.choice.order, (std::vector<int>{1, 11, 2, 10, 3, 9, 4, 5, 6, 7, 8}));
 }
 
 TEST(TypeChoice, FullOrderKeepsTheGivenNumbersFirstAndAddsTheRest) {

@@ -1,14 +1,23 @@
 #include <fullback/coach/coach_settings.h>
 
+#include <algorithm>
+
 #include <fullback/plugin_host/team_config.h>
 
 namespace fullback::coach {
 
 std::vector<int> default_order(const std::array<TypeWant, 12>& want) {
-  std::vector<int> order;
-  for (const TypeWant w : {TypeWant::Default, TypeWant::Speed, TypeWant::Stamina})
-    for (int u = 11; u >= 1; --u)
-      if (want[static_cast<std::size_t>(u)] == w) order.push_back(u);
+  std::vector<int> order, speed, stamina;
+  for (int u = 11; u >= 1; --u)
+    if (want[static_cast<std::size_t>(u)] == TypeWant::Default) order.push_back(u);
+  for (int u = 11; u >= 1; --u)
+    if (want[static_cast<std::size_t>(u)] == TypeWant::Speed) speed.push_back(u);
+  for (int u = 1; u <= 11; ++u)
+    if (want[static_cast<std::size_t>(u)] == TypeWant::Stamina) stamina.push_back(u);
+  for (std::size_t i = 0; i < std::max(speed.size(), stamina.size()); ++i) {
+    if (i < speed.size()) order.push_back(speed[i]);
+    if (i < stamina.size()) order.push_back(stamina[i]);
+  }
   return order;
 }
 

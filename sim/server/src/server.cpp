@@ -693,8 +693,21 @@ struct Server::Impl {
     if (type < 0 || type >= gp().player.player_types) { send_text(c, "(error out_of_range_player_type)"); return; }
     const int own = c.side == Side::Right ? 1 : 0;
     if (st().time > 0 && subs_used[own] >= gp().player.subs_max) { send_text(c, "(warning no_subs_left)"); return; }
+    // pt_max, as rcssserver: uses in the game after the first kick-off (the kick-off types
+    // included) and players on the field now; type 0 is free only with allow_mult_default_type.
+    if (!(type == 0 && gp().player.allow_mult_default_type) && type < kMaxPlayerTypes) {
+      if (st().time > 0 && type_uses[own][type] >= gp().player.pt_max) { send_text(c, "(warning no_left_of_that_type)"); return; }
+      int on_field = 0;
+      for (const Player& p : st().players)
+        if (p.enabled && p.side == c.side && (p.substituted || kicked_off) && p.type == type) ++on_field;
+      const Player& me = st().player(c.side, unum);
+      if (on_field >= gp().player.pt_max && !(me.substituted && me.type == type)) { send_text(c, "(warning max_of_that_type_on_field)"); return; }
+    }
     if (!sim.change_player_type(c.side, unum, type)) sim.mutable_state().player(c.side, unum).type = type;
-    if (st().time > 0) ++subs_used[own];
+    if (st().time > 0) {
+      ++subs_used[own];
+      if (type < kMaxPlayerTypes) ++type_uses[own][type];
+    }
     out.clear();
     out.put("(ok change_player_type ").put_int(unum).put(' ').put_int(type).put(')');
     send(c, out);
@@ -1026,6 +1039,10 @@ struct Server::Impl {
       console(kick_off_side_next == Side::Left ? "Kick_off_left" : "Kick_off_right");
     }
     kick_off_side_next = opposite(kick_off_side_next);
+    if (!kicked_off) {  // the types on the field at the first kick-off count as used
+      for (const Player& p : st().players)
+        if (p.enabled && p.type >= 0 && p.type < kMaxPlayerTypes) ++type_uses[p.side == Side::Right ? 1 : 0][p.type];
+    }
     kicked_off = true;
     flush_referee();
     broadcast_type_changes();
@@ -1193,6 +1210,7 @@ struct Server::Impl {
   bool coach_gone[2] = {false, false};
   bool trainer_connected = false;
   int subs_used[2] = {0, 0};
+  std::array<std::array<int, kMaxPlayerTypes>, 2> type_uses{};  ///< per team, from the first kick-off on
   std::array<int, kPlayerSlots> slot_version{};
   std::array<Client*, kPlayerSlots> slot_client{};
   std::array<int, kPlayerSlots> last_type{};

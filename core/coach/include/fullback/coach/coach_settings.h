@@ -28,8 +28,10 @@ CoachSettings settings_from_team(const host::TeamConfig& team);
 /// 9-11 forwards): forwards want speed, defenders and midfielders stamina, the goalie type 0.
 CoachSettings default_settings(std::string team_name);
 
-/// When no order is configured: the Default players (the goalie keeps type 0), then Speed, then
-/// Stamina, each group from the highest number down (wings and forwards carry the high numbers).
+/// When no order is configured: the Default players (the goalie keeps type 0) first, then Speed
+/// and Stamina players in turns, Speed from the highest number down (forwards and wings carry
+/// the high numbers), Stamina from the lowest up (centre backs first), e.g. 1, 11, 2, 10, 3, 9,
+/// 4, 5, 6, 7, 8 for the 4-3-3 - so the back line is not left with the slowest types.
 std::vector<int> default_order(const std::array<TypeWant, 12>& want);
 
 }  // namespace fullback::coach

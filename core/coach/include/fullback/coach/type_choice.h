@@ -23,7 +23,7 @@ struct ChoiceSettings {
   std::array<TypeWant, 12> want{};   ///< by shirt number 1..11 (index 0 unused)
   std::vector<int> order;            ///< every shirt number 1..11 once, the first chooses first
   double speed_tolerance = 0.01;
-  double stamina_weight = 1.0, kick_weight = 0.5, speed_weight = 0.5;
+  double stamina_weight = 1.0, kick_weight = 0.5, speed_weight = 1.0;
 };
 
 /// How many more players may take each type (0 = not available).

@@ -73,7 +73,7 @@ struct CoachConfig {
   double speed_tolerance = 0.01;             ///< top speeds this close (m/cycle) count as equal
   double stamina_weight = 1.0;               ///< the Stamina want's score: stamina per metre,
   double kick_weight = 0.5;                  ///< kickable area
-  double speed_weight = 0.5;                 ///< and real top speed (each normalised over the types)
+  double speed_weight = 1.0;                 ///< and real top speed (each normalised over the types)
   bool substitute_tired = true;              ///< substitute tired players at goals / half time
   double tired_distance = 1500.0;            ///< metres run since the last change that count as tired
   int substitute_from_cycle = 3000;          ///< no tired substitutions before this cycle
