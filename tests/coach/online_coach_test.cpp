@@ -161,6 +161,9 @@ TEST(OnlineCoach, TiredPlayersAreSubstitutedAtAGoalWithinSubsMax) {
     for (int u = 1; u <= 11; ++u) EXPECT_NE(r.type, d.coach.plan()[static_cast<std::size_t>(u)]) << "type used at kick-off";
   }
   d.accept_all();
+  const auto lines = d.coach.take_lines();
+  ASSERT_GE(lines.size(), 3u);
+  EXPECT_NE(lines.back().find("tired after 90 m accepted"), std::string::npos) << lines.back();
   EXPECT_EQ(d.coach.ledger().subs_left(), 0);
   EXPECT_EQ(d.coach.distance_run(2), 0.0);  // equally tired: the lower numbers went first
   EXPECT_GT(d.coach.distance_run(5), 80.0);
@@ -204,7 +207,7 @@ TEST(OnlineCoach, GarbageAndTruncatedMessagesNeverCrashNorBreakTheLimits) {
 }
 
 TEST(OnlineCoach, CommandText) {
-  EXPECT_EQ(OnlineCoach::command({7, 12, false}), "(change_player_type 7 12)");
+  EXPECT_EQ(OnlineCoach::command({7, 12, false, 0}), "(change_player_type 7 12)");
 }
 
 }  // namespace

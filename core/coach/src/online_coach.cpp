@@ -143,7 +143,7 @@ std::vector<TypeRequest> OnlineCoach::decide() {
       SubstitutionLedger probe = ledger_;
       if (!seen_global_) probe.set_present(u, true);
       if (probe.check(u, t, mode_, time_) != Refusal::None) continue;
-      out.push_back({u, t, false});
+      out.push_back({u, t, false, run_[i]});
     }
   } else if (s_.substitute_tired && tired_stoppage() && time_ >= s_.substitute_from_cycle && tired_tried_at_ != time_ &&
              pending_.empty()) {
@@ -161,7 +161,7 @@ std::vector<TypeRequest> OnlineCoach::decide() {
       if (probe.subs_left() <= 0) break;
       const int t = choose_type(s_.choice.want[static_cast<std::size_t>(u)], profiles_, probe.budget_for(u, mode_, time_), s_.choice);
       if (t < 0) continue;
-      out.push_back({u, t, true});
+      out.push_back({u, t, true, run_[static_cast<std::size_t>(u)]});
       probe.on_type_changed(u, t, time_);  // what the server will count once it accepts
     }
   }
@@ -190,7 +190,7 @@ std::string OnlineCoach::describe(const TypeRequest& r) const {
   }
   std::string s = buf;
   if (r.tired) {
-    std::snprintf(buf, sizeof buf, "%.0f m", run_[i]);
+    std::snprintf(buf, sizeof buf, "%.0f m", r.run);
     s += buf;
   }
   return s;

@@ -21,6 +21,7 @@ struct TypeRequest {
   int unum = 0;
   int type = 0;
   bool tired = false;   ///< a substitution of a tired player (else the first assignment)
+  double run = 0;       ///< metres the player had run since his last change, when asked
 };
 
 class OnlineCoach {
