@@ -1,5 +1,8 @@
 // starter_kick (kick): shoot when close to goal, pass to a free teammate ahead when pressed,
-// dribble forward otherwise.
+// dribble forward otherwise. At our own restarts it never dribbles: one kick sends the ball
+// away (a pass or a long ball), since the taker may not touch it again after a dash before
+// another player has (free_kick_fault).
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -35,6 +38,7 @@ class StarterKick final : public KickBehaviour {
       const double post_y = (keeper && keeper->pos.y > 0) ? -6.0 : 6.0;
       return make(KickDecision::Category::Shoot, 0, "shoot", {52.5, post_y}, shoot_speed_, ball);
     }
+    if (w.is_our_set_play()) return restart_kick(w, ball);
     double opp_dist = 0;
     const bool pressed = w.nearest_opponent_to(ball, &opp_dist) && opp_dist < pressure_dist_;
     if (pressed) {
@@ -48,6 +52,28 @@ class StarterKick final : public KickBehaviour {
   }
 
  private:
+  /// The restart: a pass to the freest teammate within reach (forward ones preferred), fast
+  /// enough to get there, or else a long ball forward.
+  KickDecision restart_kick(const WorldView& w, Vec2 ball) const {
+    const PlayerInfo* best = nullptr;
+    double best_score = 0;
+    for (const PlayerInfo& m : w.teammates()) {
+      const double d = m.pos.dist(ball);
+      if (m.goalie || m.pos_count > 5 || d < 5.0 || d > 30.0) continue;
+      double free = 100.0;
+      if (!w.nearest_opponent_to(m.pos, &free)) free = 100.0;
+      const double score = std::min(free, 15.0) + 0.2 * (m.pos.x - ball.x);
+      if (free > 3.0 && (!best || score > best_score)) { best = &m; best_score = score; }
+    }
+    if (best) {
+      // Arrives with about 1 m/cycle left: distance covered is (v0 - v_end) / (1 - decay).
+      const double decay = w.server_params().ball_decay;
+      const double speed = std::clamp(best->pos.dist(ball) * (1.0 - decay) + 1.0, pass_speed_, 3.0);
+      return make(KickDecision::Category::Pass, best->unum, "restart pass", best->pos, speed, ball);
+    }
+    return make(KickDecision::Category::Clear, 0, "restart clear", {52.5, ball.y > 0 ? 15.0 : -15.0}, 3.0, ball);
+  }
+
   static KickDecision make(KickDecision::Category c, int unum, const char* desc, Vec2 target, double speed, Vec2 ball) {
     KickDecision d;
     d.category = c;

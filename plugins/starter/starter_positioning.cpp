@@ -1,5 +1,7 @@
 // starter_positioning (move): each player has a home position (from its parameters) that shifts
 // with the ball; the teammate nearest to the ball chases it. Before kick-off it moves home.
+// The taker of our restart does not chase the ball it kicked until another player has been at
+// it (touching it again after a dash would be a free_kick_fault); the others chase it instead.
 #include <algorithm>
 #include <array>
 #include <vector>
@@ -44,8 +46,9 @@ class StarterPositioning final : public MoveBehaviour {
       else act.turn_to(w.ball().pos);
       return;
     }
+    track_restart_taker(w);
     const BallInfo& ball = w.ball();
-    if (chase_ && ball.pos_valid() && w.self_nearest_to_ball() && !w.is_their_set_play()) {
+    if (chase_ && ball.pos_valid() && nearest_allowed(w) && !w.is_their_set_play()) {
       act.go_to(ball.pos + ball.vel, 0.3, power_);  // one cycle ahead: a crude intercept
       return;
     }
@@ -62,6 +65,52 @@ class StarterPositioning final : public MoveBehaviour {
   }
 
  private:
+  /// Who kicked our restart: the teammate (or self) nearest to the ball in our set play when
+  /// play turns on. Forgotten once another player is at the ball, play stops, or after a while.
+  void track_restart_taker(const WorldView& w) {
+    const WorldState& ws = w.state();
+    const int self = ws.self.unum;
+    if (w.is_our_set_play()) {
+      taker_ = 0;
+      double mate_d = 0;
+      const PlayerInfo* mate = w.nearest_teammate_to(w.ball().pos, &mate_d);
+      restart_nearest_ = (w.self_nearest_to_ball() || !mate) ? self : mate->unum;
+    } else if (w.is_play_on()) {
+      if (last_mode_ != PlayMode::PlayOn && restart_nearest_ != 0) {
+        taker_ = restart_nearest_;
+        taker_since_ = ws.time;
+      }
+      restart_nearest_ = 0;
+      if (taker_ != 0 && (ws.time - taker_since_ > kTakerMemory || someone_else_at_ball(w))) taker_ = 0;
+    } else {
+      taker_ = 0;
+      restart_nearest_ = 0;
+    }
+    last_mode_ = ws.play_mode;
+  }
+
+  bool someone_else_at_ball(const WorldView& w) const {
+    const Vec2 ball = w.ball().pos;
+    const double reach = w.self_type().kickable_area() + 0.3;
+    if (taker_ != w.self().unum && w.self().pos.dist(ball) < reach) return true;
+    for (const PlayerInfo& p : PlayerRange(w.state(), PlayerRange::Filter::All)) {
+      const bool is_taker = p.side == w.our_side() && p.unum == taker_;
+      if (!is_taker && p.pos_count < kNeverSeen && p.pos.dist(ball) < reach) return true;
+    }
+    return false;
+  }
+
+  /// Nearest to the ball of the teammates allowed to touch it (the restart taker is not).
+  bool nearest_allowed(const WorldView& w) const {
+    const WorldState& ws = w.state();
+    if (taker_ == 0) return w.self_nearest_to_ball();
+    if (taker_ == ws.self.unum) return false;
+    const double self_d = ws.self.pos.dist(w.ball().pos);
+    for (const PlayerInfo& m : w.teammates())
+      if (m.unum != taker_ && m.pos_count < kNeverSeen && m.pos.dist(w.ball().pos) < self_d) return false;
+    return true;
+  }
+
   Vec2 home_of(int unum) const {
     const auto i = static_cast<std::size_t>(std::clamp(unum, 1, 11) - 1);
     return {home_x_[i], home_y_[i]};
@@ -70,10 +119,16 @@ class StarterPositioning final : public MoveBehaviour {
   static inline const std::vector<double> kHomeX{-50, -35, -35, -35, -35, -20, -20, -20, -8, -8, -8};
   static inline const std::vector<double> kHomeY{0, -20, -7, 7, 20, -12, 0, 12, -18, 0, 18};
 
+  static constexpr int kTakerMemory = 50;  ///< cycles after which the taker may chase again
+
   std::vector<double> home_x_, home_y_;
   double follow_x_, follow_y_;
   bool chase_;
   double power_, tolerance_;
+  PlayMode last_mode_ = PlayMode::BeforeKickOff;
+  int restart_nearest_ = 0;  ///< self or teammate nearest to the ball in our set play (0: unknown)
+  int taker_ = 0;            ///< who kicked our last restart, while it may not touch the ball
+  int taker_since_ = 0;
 };
 
 }  // namespace

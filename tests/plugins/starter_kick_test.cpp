@@ -83,3 +83,29 @@ TEST(StarterKick, SceneFromTomlFile) {
 }
 
 }  // namespace
+
+namespace {
+
+// Our restart (free kick, kick-in, ...): no dribble, which the taker would follow with a dash
+// and a second touch (free_kick_fault); one kick that leaves the kicker.
+TEST(StarterKick, OwnRestartPassesOrKicksLongInsteadOfDribbling) {
+  auto s = Scenario{}.self(6, {-10, 0}).ball({-9.5, 0}).opponent(5, {5, 0}).play_mode(PlayMode::FreeKick_l);
+  auto d = testkit::run_decision(plugin(), {}, s);
+  ASSERT_TRUE(d.kick);
+  EXPECT_NE(d.kick->category, Cat::Dribble) << d.kick->label();
+  EXPECT_GE(d.kick->first_kick_speed, 2.0) << d.kick->label();
+  // The same scene in play on dribbles: the restart rule is what changed it.
+  s.play_mode(PlayMode::PlayOn);
+  EXPECT_EQ(testkit::run_decision(plugin(), {}, s).kick->category, Cat::Dribble);
+  // With a free teammate in reach, the restart is a pass to it, fast enough to get there.
+  s.play_mode(PlayMode::KickIn_l).teammate(9, {10, 8});
+  d = testkit::run_decision(plugin(), {}, s);
+  EXPECT_EQ(d.kick->category, Cat::Pass) << d.kick->label();
+  EXPECT_EQ(d.kick->target_unum, 9);
+  EXPECT_GT(d.kick->first_kick_speed * (1.0 / (1.0 - 0.94)), Vec2(10, 8).dist({-9.5, 0})) << "the pass reaches the receiver";
+  // On the right side the restart mode is *_r.
+  s.side(Side::Right).play_mode(PlayMode::KickIn_r);
+  EXPECT_EQ(testkit::run_decision(plugin(), {}, s).kick->category, Cat::Pass);
+}
+
+}  // namespace

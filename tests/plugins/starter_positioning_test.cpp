@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <variant>
 
 #include <fullback/testkit/run_decision.h>
@@ -78,6 +79,48 @@ TEST(StarterPositioning, UnknownKeyNamesFileLineAndKnownKeys) {
     const std::string msg = e.what();
     EXPECT_EQ(msg.rfind("config/roles/back.toml:2:3: unknown key 'dash_powr' for move plugin 'starter_positioning' (known: home_x", 0), 0u) << msg;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The taker of our restart must not touch the ball again (after a dash) before another player
+// has: it lets the ball go, and the nearest other teammate chases it instead.
+TEST(StarterPositioning, RestartTakerDoesNotChaseItsOwnKick) {
+  const testkit::TestContext ctx;
+  auto taker = testkit::create_plugin(plugin(), {}, ctx);
+  // Our free kick: self (7) walks to the ball, it is the nearest.
+  auto s = Scenario{}.self(7, {-0.8, 0}, 0.0).ball({0, 0}).teammate(8, {10, 10}).play_mode(PlayMode::FreeKick_l);
+  auto d = testkit::decide_once(*taker, s);
+  ASSERT_TRUE(std::holds_alternative<Dash>(d.commands.body) || std::holds_alternative<Turn>(d.commands.body));
+  // It kicked (play on now); the ball rolls slowly, 2 m ahead: still the nearest, but no chase.
+  s.play_mode(PlayMode::PlayOn).time(3).ball({2, 0}, {0.3, 0});
+  d = testkit::decide_once(*taker, s);
+  const auto* dash = std::get_if<Dash>(&d.commands.body);
+  EXPECT_FALSE(dash && std::fabs(dash->dir) < 30.0 && dash->power > 0) << "runs at its own restart kick";
+  // A fresh player in the same play on (no restart seen) chases as usual: the memory did it.
+  const auto fresh = testkit::run_decision(plugin(), {}, s);
+  EXPECT_TRUE(std::holds_alternative<Dash>(fresh.commands.body));
+  // Once an opponent has been at the ball, the taker may play it again.
+  s.time(4).opponent(9, {2.8, 0.3});
+  d = testkit::decide_once(*taker, s);
+  ASSERT_TRUE(std::holds_alternative<Dash>(d.commands.body));
+}
+
+TEST(StarterPositioning, TeammateOfTheTakerChasesInstead) {
+  const testkit::TestContext ctx;
+  auto mate = testkit::create_plugin(plugin(), {}, ctx);
+  // Our kick-in taken by 7; self (8) is second nearest to the ball.
+  const auto s = Scenario{}.self(8, {5, 0}, 180.0).ball({0, 0}).teammate(7, {-0.8, 0}).play_mode(PlayMode::KickIn_l);
+  testkit::decide_once(*mate, s);
+  // 7 kicked: play on, the ball rolls towards self; 7 is still the nearest to it.
+  const auto s2 = Scenario{}.self(8, {5, 0}, 180.0).ball({2, 0}, {0.3, 0}).teammate(7, {-0.7, 0}).time(3);
+  const auto d = testkit::decide_once(*mate, s2);
+  ASSERT_TRUE(std::holds_alternative<Dash>(d.commands.body)) << "facing the ball (180 deg): dashes at it";
+  // Without the restart memory, 7 is nearest and self would go home (turn round first, away from the ball).
+  const auto fresh = testkit::run_decision(plugin(), {}, s2);
+  EXPECT_FALSE(std::holds_alternative<Dash>(fresh.commands.body) && std::fabs(std::get<Dash>(fresh.commands.body).dir) < 30.0);
 }
 
 }  // namespace
