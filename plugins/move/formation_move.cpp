@@ -10,6 +10,7 @@
 
 #include "formation.h"
 #include "move_tactics.h"
+#include "restart_taker.h"
 
 namespace {
 
@@ -59,6 +60,7 @@ class FormationMove final : public MoveBehaviour {
   void decide(const WorldView& w, Actions& act) override {
     const WorldState& ws = w.state();
     if (!skills::usable(ws)) return;
+    taker_.update(w);
     const Situation sit = formation::situation_of(w.play_mode(), w.our_side());
     const BallInfo& ball = w.ball();
     const Vec2 ball_pos = ball.pos_valid() ? ball.pos : Vec2{};
@@ -78,7 +80,7 @@ class FormationMove final : public MoveBehaviour {
       return;
     }
     if (w.is_play_on()) {
-      if (intercept_ && self_fastest_teammate() && self_in_time() && run_intercept(ws, act)) return;
+      if (intercept_ && self_fastest_teammate(w) && self_in_time() && run_intercept(ws, act)) return;
       if (block_ && defend(w, act)) return;
     } else if (w.is_our_set_play() && w.self_nearest_to_ball()) {
       // The kicker of our restart walks to the ball; the kick slot takes over once kickable.
@@ -90,11 +92,20 @@ class FormationMove final : public MoveBehaviour {
   }
 
  private:
-  bool self_fastest_teammate() const {
+  /// No teammate reaches the ball sooner (ties go to self); the taker of our last restart is
+  /// left out while it may not touch the ball (free_kick_fault), so another one goes instead.
+  bool self_fastest_teammate(const WorldView& w) const {
+    if (taker_.self_is_taker(w)) return false;
     const int self = table_.self_steps();
     if (self < 0) return false;
-    const auto mate = table_.first_teammate();
-    return !mate.valid() || self <= mate.steps;
+    const WorldState& ws = w.state();
+    for (int i = 0; i < ws.player_count && i < kMaxPlayers; ++i) {
+      const PlayerInfo& p = ws.players[static_cast<std::size_t>(i)];
+      if (p.side != w.our_side() || taker_.is_taker(p, w)) continue;
+      const int steps = table_.player_steps(i);
+      if (steps >= 0 && steps < self) return false;
+    }
+    return true;
   }
 
   /// Not hopelessly late: an opponent much faster gets blocked rather than chased.
@@ -143,7 +154,7 @@ class FormationMove final : public MoveBehaviour {
       if (skills::goalie_catch(ws, {.min_probability = catch_prob_}, tmp).ok && skills::forward_body(tmp, act)) return;
       const int self = table_.self_steps();
       const int theirs = table_.their_steps();
-      if (intercept_ && self >= 0 && self_fastest_teammate() && (theirs < 0 || self <= theirs) &&
+      if (intercept_ && self >= 0 && self_fastest_teammate(w) && (theirs < 0 || self <= theirs) &&
           skills::in_our_penalty_area(table_.self().ball_pos, -1.0) && run_intercept(ws, act))
         return;
     }
@@ -193,6 +204,7 @@ class FormationMove final : public MoveBehaviour {
 
   FormationSet formations_;
   skills::InterceptTable table_;
+  formation::RestartTaker taker_;
   bool intercept_;
   int intercept_margin_;
   bool block_;

@@ -166,6 +166,46 @@ TEST(FormationMove, KeepsDistanceAtTheirSetPlay) {
   }
 }
 
+// After our restart kick the taker may not touch the ball again (after a dash) before another
+// player has (free_kick_fault): the taker leaves the slow ball, the next teammate goes for it.
+TEST(FormationMove, RestartTakerLeavesItsOwnKickToATeammate) {
+  const testkit::TestContext ctx;
+  auto taker = testkit::create_plugin(plugin(), params(), ctx);
+  auto mate = testkit::create_plugin(plugin(), params(), ctx);
+  // Our free kick at (0, 0): 7 stands at the ball, 8 is 6 m away; the opponents keep their distance.
+  const auto fk7 = Scenario{}.self(7, {-0.8, 0}, 0.0).ball({0, 0}).teammate(8, {6, -2}).opponent(9, {12, 0})
+                       .play_mode(PlayMode::FreeKick_l);
+  const auto fk8 = Scenario{}.self(8, {6, -2}, 180.0).ball({0, 0}).teammate(7, {-0.8, 0}).opponent(9, {12, 0})
+                       .play_mode(PlayMode::FreeKick_l);
+  testkit::decide_once(*taker, fk7);
+  testkit::decide_once(*mate, fk8);
+  // 7 kicked a weak ball: play on, the ball 1.5 m ahead of 7 rolling on; 7 is still the fastest to it.
+  const auto po7 = Scenario{}.self(7, {-0.8, 0}, 0.0).ball({0.7, 0}, {0.3, 0}).teammate(8, {6, -2}).opponent(9, {12, 0}).time(3);
+  const auto d7 = testkit::decide_once(*taker, po7);
+  const auto* dash7 = std::get_if<Dash>(&d7.commands.body);
+  EXPECT_FALSE(dash7 && dash7->power > 0 && angle_diff_deg(dash_heading(po7, *dash7), 0.0) < 30.0)
+      << "the taker runs at its own restart kick";
+  // Without the restart (a fresh player in the same play on), 7 intercepts: the memory made the difference.
+  const auto fresh = testkit::run_decision(plugin(), params(), po7);
+  const auto* dash_fresh = std::get_if<Dash>(&fresh.commands.body);
+  ASSERT_NE(dash_fresh, nullptr);
+  EXPECT_LT(angle_diff_deg(dash_heading(po7, *dash_fresh), 0.0), 30.0);
+  // 8 knows 7 took it, and goes for the ball itself (facing it: a dash towards it).
+  const auto po8 = Scenario{}.self(8, {6, -2}, (Vec2{1.5, 0} - Vec2{6, -2}).dir_deg()).ball({0.7, 0}, {0.3, 0})
+                       .teammate(7, {-0.8, 0}).opponent(9, {12, 0}).time(3);
+  const auto d8 = testkit::decide_once(*mate, po8);
+  const auto* dash8 = std::get_if<Dash>(&d8.commands.body);
+  ASSERT_NE(dash8, nullptr) << "the teammate of the taker intercepts";
+  EXPECT_LT(angle_diff_deg(dash_heading(po8, *dash8), (Vec2{1.5, 0} - Vec2{6, -2}).dir_deg()), 30.0);
+  // Once an opponent has been at the ball, 7 may play it again.
+  const auto touched = Scenario{}.self(7, {-0.8, 0}, 0.0).ball({1.0, 0}, {0.3, 0}).teammate(8, {6, -2})
+                           .opponent(9, {1.9, 0.4}).time(4);
+  const auto d7b = testkit::decide_once(*taker, touched);
+  const auto* dash7b = std::get_if<Dash>(&d7b.commands.body);
+  ASSERT_NE(dash7b, nullptr);
+  EXPECT_LT(angle_diff_deg(dash_heading(touched, *dash7b), 0.0), 30.0);
+}
+
 void expect_param_error(const std::string& toml, const std::string& part) {
   const testkit::TestContext ctx;
   try {
