@@ -38,21 +38,21 @@ TEST(FormationMove, FastestTeammateIntercepts) {
 }
 
 TEST(FormationMove, NonFastestGoesHome) {
-  // Same ball, but teammate 8 stands at it: number 7 heads for its formation home instead.
-  const auto s = Scenario{}.self(7, {0, 0}, 0.0).ball({5, 0}, {-0.2, 0}).teammate(8, {4.6, 0}).opponent(9, {25, 0});
+  // Teammate 8 stands at the ball: number 7 heads for its formation home (behind it) instead.
+  const auto s = Scenario{}.self(7, {10, 0}, 0.0).ball({15, 0}, {-0.2, 0}).teammate(8, {14.6, 0}).opponent(9, {35, 0});
   const auto d = testkit::run_decision(plugin(), params(), s);
   const auto set = formation::FormationSet::load_file(kFile);
-  const Vec2 home = set.of(formation::Situation::PlayOn).position(7, {4.6, 0});
-  ASSERT_LT(home.x, -10.0);  // behind: it must turn round, not run at the ball
+  const Vec2 home = set.of(formation::Situation::PlayOn).position(7, {14.6, 0});
+  ASSERT_LT(home.x, 10.0 - 3.0);  // behind: it must turn round, not run at the ball
   const auto* turn = std::get_if<Turn>(&d.commands.body);
   ASSERT_NE(turn, nullptr);
   EXPECT_GT(std::fabs(turn->moment), 90.0);
   // Already facing home: dashes towards it.
-  const auto s2 = Scenario{}.self(7, {0, 0}, 180.0).ball({5, 0}, {-0.2, 0}).teammate(8, {4.6, 0}).opponent(9, {25, 0});
+  const auto s2 = Scenario{}.self(7, {10, 0}, 180.0).ball({15, 0}, {-0.2, 0}).teammate(8, {14.6, 0}).opponent(9, {35, 0});
   const auto d2 = testkit::run_decision(plugin(), params(), s2);
   const auto* dash = std::get_if<Dash>(&d2.commands.body);
   ASSERT_NE(dash, nullptr);
-  EXPECT_LT(angle_diff_deg(dash_heading(s2, *dash), (home - Vec2{0, 0}).dir_deg()), 20.0);
+  EXPECT_LT(angle_diff_deg(dash_heading(s2, *dash), (home - Vec2{10, 0}).dir_deg()), 20.0);
 }
 
 TEST(FormationMove, NearestDefenderBlocksADribblerHeadingToGoal) {
