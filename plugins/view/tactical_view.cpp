@@ -3,8 +3,11 @@
 // stale, ours to intercept, or just kicked by us; otherwise it scans the least recently seen
 // directions, kept in a 72-sector staleness map updated from the view each cycle.
 //
-// The view slot gets this cycle's body command, not the kick decision: after a kick it follows
-// the ball's new direction (computed from the kick command) rather than a named pass receiver.
+// The view slot gets this cycle's commands, not the kick decision: after a kick it follows the
+// ball's new direction (computed from the kick command). A kick plugin that wants to look at its
+// planned pass target before the kick turns the neck itself (Actions::look_at_dir); with
+// `kick_neck` the view keeps that neck and only chooses the width. A ball within the visible
+// distance is sensed whatever the face, so the neck is then free to scan (`feel_ball`).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -38,6 +41,9 @@ class TacticalView final : public ViewBehaviour {
       ParamSpec{"kick_look_cycles", "int", "10", "looks at where the kicked ball is after this many cycles"},
       ParamSpec{"scan_shrink", "double", "7.5", "degrees cut off each side of the cone when scoring a scan"},
       ParamSpec{"pitch_check", "bool", "true", "scans ignore directions that point off the pitch"},
+      ParamSpec{"kick_neck", "bool", "true", "keep a neck turn the kick slot made this cycle (look at its pass target)"},
+      ParamSpec{"feel_ball", "bool", "true", "ball within the visible distance next cycle: scan, it is sensed anyway"},
+      ParamSpec{"holder_scan_forward", "double", "1.0", "holding the ball: extra scan weight of directions towards their goal"},
   };
 
   TacticalView(const PluginContext&, const Params& p)
@@ -51,7 +57,10 @@ class TacticalView final : public ViewBehaviour {
         follow_kick_(p.get<bool>("follow_kick", {.fallback = true})),
         kick_look_cycles_(p.get<int>("kick_look_cycles", {.min = 1, .max = 50, .fallback = 10})),
         scan_shrink_(p.get<double>("scan_shrink", {.min = 0, .max = 25, .fallback = 7.5})),
-        pitch_check_(p.get<bool>("pitch_check", {.fallback = true})) {
+        pitch_check_(p.get<bool>("pitch_check", {.fallback = true})),
+        kick_neck_(p.get<bool>("kick_neck", {.fallback = true})),
+        feel_ball_(p.get<bool>("feel_ball", {.fallback = true})),
+        holder_forward_(p.get<double>("holder_scan_forward", {.min = 0, .max = 10, .fallback = 1.0})) {
     if (lost_count_ <= stale_count_)
       throw ParamError(p.find("lost_count") ? p.find("lost_count")->where.str() + ": key 'lost_count' for " + p.owner() +
                                                   " must be greater than stale_count (" + std::to_string(stale_count_) + ")"
@@ -82,7 +91,13 @@ class TacticalView final : public ViewBehaviour {
     d.width = width_for(w, ball_dist);
     const double half = visible_angle_deg(d.width, sp.visible_angle) * 0.5;
     const double lo = body_next + sp.minneckang, hi = body_next + sp.maxneckang;
-    fill_weights(self_next);
+    const bool holding = w.kickable();
+    fill_weights(self_next, holding ? holder_forward_ : 0.0);
+
+    if (kick_neck_ && holding && body.turn_neck) {
+      d.turn_neck = false;  // the kick slot looks where it means to play the ball
+      return d;
+    }
 
     if (const auto* k = std::get_if<Kick>(&body.body); k && follow_kick_ && ball.pos_valid()) {
       const Vec2 rel = skills::to_body_frame(ball.pos, me.pos, me.body);
@@ -92,7 +107,8 @@ class TacticalView final : public ViewBehaviour {
       d.face_dir = keep_in_view((where - self_next).dir_deg(), half, lo, hi);
       return d;
     }
-    if (ball_known && !special_mode(w) && track_ball(w, ball_dist)) {
+    const bool felt = feel_ball_ && ball.pos_count == 0 && ball_dist < sp.visible_distance - 0.5;
+    if (ball_known && !felt && !special_mode(w) && track_ball(w, ball_dist)) {
       d.face_dir = keep_in_view((ball.pos + ball.vel - self_next).dir_deg(), half, lo, hi);
       return d;
     }
@@ -132,12 +148,16 @@ class TacticalView final : public ViewBehaviour {
     map_.mark_seen(ws.self.face, visible_angle_deg(ws.self.view_width, visible) * 0.5);
   }
 
-  /// Directions pointing off the pitch (20 m ahead outside it by more than 5 m) do not count.
-  void fill_weights(Vec2 self_next) {
+  /// Directions pointing off the pitch (20 m ahead outside it by more than 5 m) do not count;
+  /// `forward` adds weight to directions towards their goal (up to 1 + forward straight at it).
+  void fill_weights(Vec2 self_next, double forward) {
+    const double goal_dir = (Vec2{52.5, 0.0} - self_next).dir_deg();
     for (int i = 0; i < kSectors; ++i) {
-      const Vec2 p = self_next + Vec2::polar(20.0, StalenessMap::centre_of(i));
+      const double dir = StalenessMap::centre_of(i);
+      const Vec2 p = self_next + Vec2::polar(20.0, dir);
       const bool on = std::fabs(p.x) <= 52.5 + 5.0 && std::fabs(p.y) <= 34.0 + 5.0;
-      weight_[static_cast<std::size_t>(i)] = (!pitch_check_ || on) ? 1.0 : 0.0;
+      const double ahead = std::max(0.0, std::cos(angle_diff_deg(dir, goal_dir) * kDeg2Rad));
+      weight_[static_cast<std::size_t>(i)] = (!pitch_check_ || on) ? 1.0 + forward * ahead : 0.0;
     }
   }
 
@@ -174,6 +194,8 @@ class TacticalView final : public ViewBehaviour {
   int kick_look_cycles_;
   double scan_shrink_;
   bool pitch_check_;
+  bool kick_neck_, feel_ball_;
+  double holder_forward_;
 
   StalenessMap map_;
   std::array<double, kSectors> weight_{};

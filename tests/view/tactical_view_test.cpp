@@ -88,7 +88,7 @@ TEST(TacticalView, WidthFollowsBallDistance) {
 
 TEST(TacticalView, LooksWhereOurKickSendsTheBall) {
   const testkit::TestContext ctx;
-  auto obj = testkit::create_plugin(plugin(), {}, ctx);
+  auto obj = testkit::create_plugin(plugin(), testkit::params_for(plugin(), "feel_ball = false"), ctx);
   auto& view = dynamic_cast<ViewBehaviour&>(*obj);
   const auto s = Scenario{}.self(10, {0, 0}, 0.0).ball({0.6, 0}).teammate(11, {10, 20});
   CommandSet body;
@@ -97,6 +97,44 @@ TEST(TacticalView, LooksWhereOurKickSendsTheBall) {
   EXPECT_GT(v.face_dir, 45.0);
   const ViewDecision plain = view.decide(s.view(), CommandSet{});
   EXPECT_LT(angle_diff_deg(plain.face_dir, 0.0), 45.0);  // ball at the feet: tracked
+}
+
+// The kick slot turned the neck towards its planned pass target: the view keeps it.
+TEST(TacticalView, KeepsTheNeckTheKickSlotChose) {
+  const testkit::TestContext ctx;
+  const auto s = Scenario{}.self(10, {0, 0}, 0.0).ball({0.6, 0}).teammate(11, {10, 20});
+  CommandSet cmds;
+  cmds.body = Turn{10};
+  cmds.turn_neck = TurnNeck{60};
+  auto obj = testkit::create_plugin(plugin(), {}, ctx);
+  const ViewDecision v = dynamic_cast<ViewBehaviour&>(*obj).decide(s.view(), cmds);
+  EXPECT_FALSE(v.turn_neck);
+  auto off = testkit::create_plugin(plugin(), testkit::params_for(plugin(), "kick_neck = false"), ctx);
+  EXPECT_TRUE(dynamic_cast<ViewBehaviour&>(*off).decide(s.view(), cmds).turn_neck);
+  // Not holding the ball (a neck from elsewhere): the view decides as usual.
+  const auto far = Scenario{}.self(10, {0, 0}, 0.0).ball({8, 0}).teammate(11, {10, 20});
+  EXPECT_TRUE(dynamic_cast<ViewBehaviour&>(*obj).decide(far.view(), cmds).turn_neck);
+}
+
+// A ball within the visible distance is sensed whatever the face: the neck scans instead.
+TEST(TacticalView, BallWithinTheVisibleDistanceFreesTheNeck) {
+  // Self near the top touchline (+y off the pitch), ball 1.5 m towards the touchline.
+  const auto s = Scenario{}.self(6, {0, 30}, 0.0).ball({0, 31.5}).opponent(9, {3, 31});
+  const ViewDecision felt = decide(s);
+  EXPECT_GT(angle_diff_deg(felt.face_dir, 90.0), 60.0) << "scans the pitch side";
+  const ViewDecision tracked = decide(s, "feel_ball = false");
+  EXPECT_LE(angle_diff_deg(tracked.face_dir, 90.0), half_cone(tracked.width));
+}
+
+// Holding the ball, the scan leans towards their goal.
+TEST(TacticalView, HolderScansTowardsTheirGoal) {
+  // Facing -y (just seen): behind (-180) and ahead (0) are equally stale and both in the neck's
+  // reach; unweighted the scan takes the first (behind), the holder's weight turns it ahead.
+  const auto s = Scenario{}.self(6, {0, 0}, -90.0).ball({0, -0.6}).opponent(9, {-20, 10});
+  const ViewDecision plain = decide(s, "holder_scan_forward = 0");
+  const ViewDecision ahead = decide(s);
+  EXPECT_GT(angle_diff_deg(plain.face_dir, 0.0), 90.0);
+  EXPECT_LT(angle_diff_deg(ahead.face_dir, 0.0), angle_diff_deg(plain.face_dir, 0.0) - 45.0);
 }
 
 TEST(TacticalView, StalenessMapAgesAndMarks) {
