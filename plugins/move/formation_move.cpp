@@ -3,6 +3,7 @@
 // ball holder by the nearest defender, stamina-aware positioning, and the goalie's line and catch.
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <string>
 
 #include <fullback/sdk/plugin.h>
@@ -35,6 +36,10 @@ class FormationMove final : public MoveBehaviour {
       ParamSpec{"urgent_ball_x", "double", "-30", "ball x below which positioning is urgent (full power)"},
       ParamSpec{"tolerance", "double", "1.0", "distance (m) counted as arrived home"},
       ParamSpec{"offside_clamp", "bool", "true", "keep homes in their half behind the offside line"},
+      ParamSpec{"mark", "bool", "true", "their ball: mark the free opponent nearest to the home (goal side)"},
+      ParamSpec{"mark_radius", "double", "10", "mark only opponents this close to the home (m)"},
+      ParamSpec{"mark_dist", "double", "1.5", "mark point: metres from the opponent, goal side leaning to the ball"},
+      ParamSpec{"mark_max_x", "double", "0", "mark only opponents with x below this"},
       ParamSpec{"goalie_dist", "double", "3.0", "goalie: metres from the goal centre towards the ball"},
       ParamSpec{"goalie_catch_probability", "double", "0.9", "goalie: catch when at least this likely"},
   };
@@ -54,6 +59,10 @@ class FormationMove final : public MoveBehaviour {
         urgent_x_(p.get<double>("urgent_ball_x", {.min = -52.5, .max = 52.5, .fallback = -30})),
         tolerance_(p.get<double>("tolerance", {.min = 0.1, .max = 10, .fallback = 1.0})),
         offside_clamp_(p.get<bool>("offside_clamp", {.fallback = true})),
+        mark_(p.get<bool>("mark", {.fallback = true})),
+        mark_radius_(p.get<double>("mark_radius", {.min = 0, .max = 60, .fallback = 10})),
+        mark_dist_(p.get<double>("mark_dist", {.min = 0.5, .max = 10, .fallback = 1.5})),
+        mark_max_x_(p.get<double>("mark_max_x", {.min = -52.5, .max = 52.5, .fallback = 0})),
         goalie_dist_(p.get<double>("goalie_dist", {.min = 0.5, .max = 5.5, .fallback = 3.0})),
         catch_prob_(p.get<double>("goalie_catch_probability", {.min = 0, .max = 1, .fallback = 0.9})) {}
 
@@ -181,15 +190,54 @@ class FormationMove final : public MoveBehaviour {
     Vec2 home = formations_.of(sit).position(w.self().unum, focus);
     if (offside_clamp_ && ws.offside_line_count < kNeverSeen && home.x > 0 && home.x > ws.offside_line_x - 0.5)
       home.x = std::max(ws.offside_line_x - 0.5, 0.0);
+    bool urgent = false;
+    if (const auto mark = mark_point(w, home, ball_pos)) {
+      home = *mark;
+      urgent = ball_pos.x < 0;
+    }
     if (w.is_their_set_play()) {
       // Keep the distance the rules ask at their restarts.
       const double keep = w.server_params().offside_kick_margin + 0.5;
       if (home.dist(ball_pos) < keep) home = ball_pos + (home - ball_pos == Vec2{} ? Vec2{-1, 0} : home - ball_pos).with_length(keep);
     }
-    const bool urgent = ball_pos.x < urgent_x_;
+    urgent = urgent || ball_pos.x < urgent_x_;
     const double power = formation::positioning_dash_power(power_, low_power_, w.self().stamina,
                                                            low_stamina_ * w.server_params().stamina_max, urgent);
     if (!go(ws, act, home, tolerance_, power)) act.turn_to(ball_pos);
+  }
+
+  /// Their ball (they reach it first, or their restart): the opponent nearest to our home within
+  /// mark_radius that no teammate stands nearer to, other than the one getting the ball (the
+  /// blocker's), gets marked: mark_dist from it towards our goal, leaning towards the ball.
+  std::optional<Vec2> mark_point(const WorldView& w, Vec2 home, Vec2 ball_pos) const {
+    if (!mark_) return std::nullopt;
+    const int theirs = table_.their_steps(), ours = table_.our_steps();
+    const bool their_ball = w.is_their_set_play() || (w.is_play_on() && theirs >= 0 && (ours < 0 || theirs < ours));
+    if (!their_ball) return std::nullopt;
+    const WorldState& ws = w.state();
+    const int holder = w.is_play_on() ? table_.first_opponent().index : -1;
+    const PlayerInfo* best = nullptr;
+    double best_d = mark_radius_;
+    for (int i = 0; i < ws.player_count && i < kMaxPlayers; ++i) {
+      const PlayerInfo& o = ws.players[static_cast<std::size_t>(i)];
+      if (o.side == Side::Neutral || o.side == w.our_side() || o.goalie || i == holder || o.pos_count > 10) continue;
+      if (o.pos.x > mark_max_x_ || o.pos.dist(ball_pos) < 3.0) continue;
+      const double d = o.pos.dist(home);
+      if (d >= best_d) continue;
+      // A teammate clearly nearer to it marks it (1 m of slack keeps two from swapping back and forth).
+      const double mine = w.self().pos.dist(o.pos);
+      bool taken = false;
+      for (const PlayerInfo& m : w.teammates())
+        if (!m.goalie && m.pos.dist(o.pos) < mine - 1.0) { taken = true; break; }
+      if (taken) continue;
+      best = &o;
+      best_d = d;
+    }
+    if (!best) return std::nullopt;
+    const Vec2 to_goal = (w.our_goal() - best->pos).normalized();
+    const Vec2 to_ball = ball_pos.dist(best->pos) > 0.1 ? (ball_pos - best->pos).normalized() : Vec2{};
+    const Vec2 dir = (to_goal + to_ball * 0.5).normalized();
+    return best->pos + dir * mark_dist_;
   }
 
   /// go_to_point through Actions; false when already there.
@@ -211,6 +259,8 @@ class FormationMove final : public MoveBehaviour {
   double block_dist_, press_dist_, block_max_x_, tackle_prob_;
   double power_, low_stamina_, low_power_, urgent_x_, tolerance_;
   bool offside_clamp_;
+  bool mark_;
+  double mark_radius_, mark_dist_, mark_max_x_;
   double goalie_dist_, catch_prob_;
 };
 

@@ -206,6 +206,33 @@ TEST(FormationMove, RestartTakerLeavesItsOwnKickToATeammate) {
   EXPECT_LT(angle_diff_deg(dash_heading(touched, *dash7b), 0.0), 30.0);
 }
 
+TEST(FormationMove, MarksTheFreeThreatNearItsHome) {
+  // Their ball: 9 has it at (-15, 0) and midfielder 6 blocks it. Opponent 10 waits free at
+  // (-30, 8), near the home of back 4: 4 marks it, goal side and leaning towards the ball.
+  const auto set = formation::FormationSet::load_file(kFile);
+  const Vec2 home = set.of(formation::Situation::PlayOn).position(4, {-15, 0});
+  const Vec2 opp{-30, 8}, ball{-15, 0};
+  const Vec2 mark = opp + ((Vec2{-52.5, 0} - opp).normalized() + (ball - opp).normalized() * 0.5).normalized() * 1.5;
+  ASSERT_LT(home.dist(opp), 10.0);
+  ASSERT_GT(home.dist(mark), 3.0);
+  const auto s = Scenario{}.self(4, home, (mark - home).dir_deg()).ball(ball).opponent(9, {-14.6, 0}).opponent(10, opp)
+                     .teammate(6, {-12, -3}).teammate(3, {-25, -6});
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  const auto* dash = std::get_if<Dash>(&d.commands.body);
+  ASSERT_NE(dash, nullptr) << "runs to the mark point";
+  EXPECT_LT(angle_diff_deg(dash_heading(s, *dash), (mark - home).dir_deg()), 20.0);
+  // mark = false: it stays at its home (arrived: only turns).
+  EXPECT_FALSE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params("mark = false"), s).commands.body));
+  // A teammate already next to 10 marks it; 4 keeps its home.
+  auto s2 = s;
+  s2.teammate(5, {-31, 7});
+  EXPECT_FALSE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params(), s2).commands.body));
+  // Our ball (teammate 6 on it): no marking.
+  const auto ours = Scenario{}.self(4, home, (mark - home).dir_deg()).ball(ball).teammate(6, {-15.4, 0}).opponent(10, opp)
+                        .opponent(9, {-10, 0}).teammate(3, {-25, -6});
+  EXPECT_FALSE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params(), ours).commands.body));
+}
+
 void expect_param_error(const std::string& toml, const std::string& part) {
   const testkit::TestContext ctx;
   try {
