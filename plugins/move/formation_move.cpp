@@ -35,6 +35,10 @@ class FormationMove final : public MoveBehaviour {
       ParamSpec{"low_stamina_power", "double", "50", "positioning dash power when the stamina is low"},
       ParamSpec{"urgent_ball_x", "double", "-30", "ball x below which positioning is urgent (full power)"},
       ParamSpec{"tolerance", "double", "1.0", "distance (m) counted as arrived home"},
+      ParamSpec{"tolerance_rate", "double", "0.07", "home tolerance grows by this per metre of ball distance ..."},
+      ParamSpec{"max_tolerance", "double", "3.5", "... up to this (m)"},
+      ParamSpec{"capacity_saving", "bool", "true", "scale positioning power down when the stamina capacity will not last the half"},
+      ParamSpec{"min_capacity_power", "double", "25", "positioning dash power never drops below this for the capacity"},
       ParamSpec{"offside_clamp", "bool", "true", "keep homes in their half behind the offside line"},
       ParamSpec{"mark", "bool", "true", "their ball: mark the free opponent nearest to the home (goal side)"},
       ParamSpec{"mark_radius", "double", "10", "mark only opponents this close to the home (m)"},
@@ -58,6 +62,10 @@ class FormationMove final : public MoveBehaviour {
         low_power_(p.get<double>("low_stamina_power", {.min = 0, .max = 100, .fallback = 50})),
         urgent_x_(p.get<double>("urgent_ball_x", {.min = -52.5, .max = 52.5, .fallback = -30})),
         tolerance_(p.get<double>("tolerance", {.min = 0.1, .max = 10, .fallback = 1.0})),
+        tolerance_rate_(p.get<double>("tolerance_rate", {.min = 0, .max = 1, .fallback = 0.07})),
+        max_tolerance_(p.get<double>("max_tolerance", {.min = 0.1, .max = 20, .fallback = 3.5})),
+        capacity_saving_(p.get<bool>("capacity_saving", {.fallback = true})),
+        min_capacity_power_(p.get<double>("min_capacity_power", {.min = 0, .max = 100, .fallback = 25})),
         offside_clamp_(p.get<bool>("offside_clamp", {.fallback = true})),
         mark_(p.get<bool>("mark", {.fallback = true})),
         mark_radius_(p.get<double>("mark_radius", {.min = 0, .max = 60, .fallback = 10})),
@@ -201,9 +209,16 @@ class FormationMove final : public MoveBehaviour {
       if (home.dist(ball_pos) < keep) home = ball_pos + (home - ball_pos == Vec2{} ? Vec2{-1, 0} : home - ball_pos).with_length(keep);
     }
     urgent = urgent || ball_pos.x < urgent_x_;
-    const double power = formation::positioning_dash_power(power_, low_power_, w.self().stamina,
-                                                           low_stamina_ * w.server_params().stamina_max, urgent);
-    if (!go(ws, act, home, tolerance_, power)) act.turn_to(ball_pos);
+    const ServerParams& sp = w.server_params();
+    double power = formation::positioning_dash_power(power_, low_power_, w.self().stamina, low_stamina_ * sp.stamina_max, urgent);
+    if (capacity_saving_ && !urgent) {
+      const int left = formation::cycles_left_in_half(ws.time, sp.half_time, sp.simulator_step, sp.nr_normal_halfs);
+      const double share = formation::capacity_share(w.self().stamina_capacity, w.self_type().stamina_inc_max, left);
+      power = std::min(power, std::max(min_capacity_power_, power * share));
+    }
+    const double tol = w.is_play_on() ? formation::home_tolerance(tolerance_, tolerance_rate_, max_tolerance_, w.self().pos.dist(ball_pos))
+                                      : tolerance_;
+    if (!go(ws, act, home, tol, power)) act.turn_to(ball_pos);
   }
 
   /// Their ball (they reach it first, or their restart): the opponent nearest to our home within
@@ -258,6 +273,9 @@ class FormationMove final : public MoveBehaviour {
   bool block_;
   double block_dist_, press_dist_, block_max_x_, tackle_prob_;
   double power_, low_stamina_, low_power_, urgent_x_, tolerance_;
+  double tolerance_rate_, max_tolerance_;
+  bool capacity_saving_;
+  double min_capacity_power_;
   bool offside_clamp_;
   bool mark_;
   double mark_radius_, mark_dist_, mark_max_x_;

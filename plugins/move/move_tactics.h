@@ -33,4 +33,26 @@ inline double positioning_dash_power(double full_power, double low_power, double
   return std::min(full_power, low_power);
 }
 
+/// Share (0..1] of the normal positioning power the stamina capacity still affords: the capacity
+/// refills the stamina by at most `inc_max` a cycle until it runs dry, and it must last the
+/// `cycles_left` of the half (it is refilled at half time). 1 while it covers full recovery.
+inline double capacity_share(double capacity, double inc_max, int cycles_left) {
+  if (cycles_left <= 0 || inc_max <= 0) return 1.0;
+  return std::clamp(capacity / (inc_max * cycles_left), 0.0, 1.0);
+}
+
+/// Cycles left in the current half (normal halves only; extra time counts as one long half).
+inline int cycles_left_in_half(int time, int half_time_s, int simulator_step_ms, int normal_halves) {
+  const int half = simulator_step_ms > 0 ? half_time_s * 1000 / simulator_step_ms : 0;
+  if (half <= 0) return 0;
+  if (time >= half * normal_halves) return 0;
+  return half - time % half;
+}
+
+/// How near its home a player must be, growing with the ball's distance: no jogging after small
+/// shifts of the formation while the ball is far away.
+inline double home_tolerance(double base, double rate, double max_tolerance, double ball_dist) {
+  return std::clamp(ball_dist * rate, base, std::max(base, max_tolerance));
+}
+
 }  // namespace fullback::formation

@@ -146,6 +146,45 @@ TEST(FormationMove, LowStaminaLowersDashPower) {
   EXPECT_DOUBLE_EQ(formation::positioning_dash_power(100, 40, 3000, 4000, true), 100.0);  // urgent: full power
 }
 
+TEST(FormationMove, SavesTheStaminaCapacityForTheRestOfTheHalf) {
+  // The same run home as above, late in the first half with little capacity left: slower.
+  auto s = Scenario{}.self(7, {-40, 0}, 0.0).ball({30, 0}).teammate(9, {29.5, 0}).opponent(4, {35, 2}).time(2500);
+  s.self_info().stamina_capacity = 10000;  // 500 cycles left: enough for 10000 / (45 * 500) = 44% of full recovery
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  const auto* dash = std::get_if<Dash>(&d.commands.body);
+  ASSERT_NE(dash, nullptr);
+  EXPECT_LT(dash->power, 50.0);
+  EXPECT_GE(dash->power, 25.0 - 1e-9) << "never below min_capacity_power";
+  const auto d_full = testkit::run_decision(plugin(), params("capacity_saving = false"), s);
+  const auto* full = std::get_if<Dash>(&d_full.commands.body);
+  ASSERT_NE(full, nullptr);
+  EXPECT_GT(full->power, 90.0);
+  // Just after half time the capacity is full again: full power.
+  s.time(3001);
+  s.self_info().stamina_capacity = 130600;
+  const auto d_second = testkit::run_decision(plugin(), params(), s);
+  const auto* second = std::get_if<Dash>(&d_second.commands.body);
+  ASSERT_NE(second, nullptr);
+  EXPECT_GT(second->power, 90.0);
+  EXPECT_EQ(formation::cycles_left_in_half(2500, 300, 100, 2), 500);
+  EXPECT_EQ(formation::cycles_left_in_half(6500, 300, 100, 2), 0);  // extra time: no budget
+  EXPECT_DOUBLE_EQ(formation::capacity_share(1e6, 45, 100), 1.0);
+}
+
+TEST(FormationMove, FarFromTheBallSmallHomeShiftsAreIgnored) {
+  // Number 2, 2.5 m from its home with the ball 50 m away: stays (turns to the ball); with the
+  // ball near, the same gap is closed.
+  const auto set = formation::FormationSet::load_file(kFile);
+  const Vec2 ball_far{40, 20};
+  const Vec2 home = set.of(formation::Situation::PlayOn).position(2, ball_far);
+  const Vec2 self = home + Vec2{-2.5, 0};
+  const auto far = Scenario{}.self(2, self, 0.0).ball(ball_far).teammate(9, {39.5, 20}).opponent(4, {45, 22});
+  EXPECT_FALSE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params(), far).commands.body));
+  EXPECT_TRUE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params("tolerance_rate = 0"), far).commands.body));
+  EXPECT_DOUBLE_EQ(formation::home_tolerance(1.0, 0.07, 3.5, 5.0), 1.0);
+  EXPECT_DOUBLE_EQ(formation::home_tolerance(1.0, 0.07, 3.5, 100.0), 3.5);
+}
+
 TEST(FormationMove, MovesToKickOffPositionInOwnHalf) {
   const auto s = Scenario{}.self(10, {20, 5}).ball({0, 0}).play_mode(PlayMode::BeforeKickOff);
   const auto d = testkit::run_decision(plugin(), params(), s);
