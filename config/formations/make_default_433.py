@@ -7,8 +7,8 @@ grid of ball positions; the formation plugin interpolates between samples (Delau
 Run: python3 config/formations/make_default_433.py > config/formations/default-433.toml
 """
 
-GRID_X = [-50, -36, -22, -8, 6, 20, 34, 46]
-GRID_Y = [-30, -12, 0, 12, 30]
+GRID_X = [-52.5, -40, -28, -16, -4, 8, 20, 32, 44, 52.5]
+GRID_Y = [-34, -20, -8, 0, 8, 20, 34]
 BASE_Y = {2: -20, 3: -7, 4: 7, 5: 20, 6: -14, 7: 0, 8: 14, 9: -19, 10: 0, 11: 19}
 
 # line: (x at ball x = 0, rate per metre of ball x, min x, max x, y squeeze, y follow)
@@ -72,7 +72,8 @@ print("""# Fullback default formation 4-3-3 (plugins/move 'formation'), written 
 # Players: 1 goalie, 2-5 back four (L to R), 6-8 midfield three, 9-11 front three.
 # Lines follow the ball: back four x = -17 + 0.55 bx in [-43, 2], midfield -4 + 0.65 bx in
 # [-34, 27], front three 9 + 0.6 bx in [-12, 40] (the plugin keeps them onside); y keeps the
-# shape, squeezed and shifted towards the ball's side. Grid: ball x in {-50 .. 46}, y in {-30 .. 30}.
+# shape, squeezed and shifted towards the ball's side. Grid: the whole pitch, ball x in {-52.5 .. 52.5},
+# y in {-34 .. 34}. Corner kicks and their goal kicks / goalie free kicks have their own samples.
 """)
 print("# ---- play on")
 grid("play_on", 0.0)
@@ -80,6 +81,32 @@ print("\n# ---- our set plays: a little more forward")
 grid("our_set_play", 3.0)
 print("\n# ---- their set plays: a little deeper")
 grid("their_set_play", -3.0)
+print("\n# ---- corner kicks: ours crowd their box, theirs defend ours (forwards wait for the counter)")
+for n, sy in enumerate((-1, 1), 1):
+    bx, by = 52.5, 34.0 * sy
+    h = homes(46, by)
+    # near post, centre, far post; the midfield three at the edge of the box
+    h.update({9: (46.0, 5.0 * sy), 10: (47.5, 0.0), 11: (44.0, -7.0 * sy),
+              6: (36.0, -10.0), 7: (38.0, 3.0 * sy), 8: (36.0, 10.0)})
+    print(line("our_corner_kick", n, bx, by, h))
+for n, sy in enumerate((-1, 1), 1):
+    bx, by = -52.5, 34.0 * sy
+    h = homes(-50, by)
+    h.update({2: (-48.0, -8.0), 3: (-49.0, -2.5), 4: (-49.0, 2.5), 5: (-48.0, 8.0),
+              6: (-44.0, -9.0 * sy * -1), 7: (-45.0, 0.0), 8: (-40.0, 10.0 * sy),
+              9: (-30.0, -15.0), 10: (-22.0, 0.0), 11: (-30.0, 15.0)})
+    print(line("their_corner_kick", n, bx, by, h))
+print("\n# ---- their goal kick and goalie free kick: wait outside their penalty area")
+for n, by in enumerate((-9, 9), 1):
+    h = homes(35, 0)
+    for u, y in ((9, -14.0), (10, 0.0), (11, 14.0)):
+        h[u] = (min(h[u][0], 34.5), y)
+    print(line("their_goal_kick", n, 47, by, h))
+for n, by in enumerate((-12, 0, 12), 1):
+    h = homes(30, by * 0.5)
+    for u in (9, 10, 11):
+        h[u] = (min(h[u][0], 34.5), h[u][1])
+    print(line("their_goalie_free_kick", n, 44, by, h))
 print("\n# ---- kick-offs (one sample each: the ball is at the centre; the plugin keeps everyone in our half)")
 ko = homes(0, 0)
 ko_our = dict(ko)

@@ -157,6 +157,34 @@ TEST(ShippedFormation, Default433LoadsAndIsSane) {
   EXPECT_TRUE(set.has_own(Situation::OurGoalKick));
   // Homes follow the ball: the team is further forward when the ball is in their half.
   EXPECT_GT(f.position(10, {30, 0}).x, f.position(10, {-30, 0}).x + 20);
+  // Forwards ahead of the ball in midfield (pass targets), backs behind it.
+  EXPECT_GT(f.position(10, {0, 0}).x, 5.0);
+  EXPECT_LT(f.position(3, {0, 0}).x, -10.0);
+}
+
+int in_penalty_area(const Formation& f, Vec2 ball, bool theirs) {
+  int n = 0;
+  for (int k = 2; k <= 11; ++k) {
+    const Vec2 p = f.position(k, ball);
+    if ((theirs ? p.x > 36.0 : p.x < -36.0) && std::fabs(p.y) < 20.16) ++n;
+  }
+  return n;
+}
+
+TEST(ShippedFormation, SetPlaysHaveTheirOwnShapes) {
+  const auto set = FormationSet::load_file(FULLBACK_FORMATIONS_DIR "/default-433.toml");
+  for (const double y : {-34.0, 34.0}) {
+    // Our corner: at least four outfield players in their box; theirs: at least six in ours.
+    EXPECT_GE(in_penalty_area(set.of(Situation::OurCornerKick), {52.5, y}, true), 4) << y;
+    EXPECT_GE(in_penalty_area(set.of(Situation::TheirCornerKick), {-52.5, y}, false), 6) << y;
+    // Play on with the ball at the same corner gives fewer: the corner samples are what does it.
+    EXPECT_LT(in_penalty_area(set.of(Situation::PlayOn), {52.5, y}, true),
+              in_penalty_area(set.of(Situation::OurCornerKick), {52.5, y}, true));
+  }
+  // Their goal kick: nobody of ours inside their penalty area (the rules keep us out).
+  for (int k = 1; k <= 11; ++k)
+    EXPECT_LE(set.of(Situation::TheirGoalKick).position(k, {47, 9}).x, 36.0 - 1.0) << "player " << k;
+  EXPECT_TRUE(set.has_own(Situation::TheirGoalieFreeKick));
 }
 
 }  // namespace
