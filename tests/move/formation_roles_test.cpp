@@ -31,6 +31,16 @@ TEST_P(FormationRole, BuildsAndDecides) {
 
 INSTANTIATE_TEST_SUITE_P(Config, FormationRole,
                          ::testing::Values("formation_goalie", "formation_defender", "formation_midfielder",
-                                           "formation_forward"));
+                                           "formation_forward", "default_goalie", "default_defender",
+                                           "default_midfielder", "default_forward"));
+
+// Two teams of one name cannot play each other: the server refuses the second team's players
+// ("team full") and the first plays alone, which once looked like a strong left-side bias
+// (6-16 : 0). The default team must not share its name with the starter team it is measured on.
+TEST(ShippedTeams, DefaultAndStarterHaveDifferentNames) {
+  const TeamConfig def = load_team_config(FULLBACK_ROLES_DIR "/../teams/default.toml");
+  const TeamConfig starter = load_team_config(FULLBACK_ROLES_DIR "/../teams/starter.toml");
+  EXPECT_NE(def.team_name, starter.team_name);
+}
 
 }  // namespace
