@@ -3,6 +3,8 @@ find_package(ZLIB REQUIRED)  # (compression N), as rcssserver
 add_library(fullback_sim_server STATIC
   src/coach_view.cpp
   src/command_parser.cpp
+  src/datagram_outbox.cpp
+  src/datagram_reader.cpp
   src/game_log.cpp
   src/init_parser.cpp
   src/landmarks.cpp

@@ -1,15 +1,17 @@
 #include <fullback/sim/server/server.h>
 
-#include <poll.h>
+#include <sys/epoll.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <random>
@@ -21,6 +23,8 @@
 
 #include <fullback/sim/server/coach_view.h>
 #include <fullback/sim/server/command_parser.h>
+#include <fullback/sim/server/datagram_outbox.h>
+#include <fullback/sim/server/datagram_reader.h>
 #include <fullback/sim/server/game_log.h>
 #include <fullback/sim/server/init_parser.h>
 #include <fullback/sim/server/param_messages.h>
@@ -96,7 +100,6 @@ struct Server::Impl {
         seed(cfg.seed ? *cfg.seed : static_cast<std::uint64_t>(std::time(nullptr))),
         sim(make_params(cfg, seed), SimulatorOptions{seed, !(cfg.params.server.coach && !cfg.params.server.coach_w_referee)}),
         player_sock(io), trainer_sock(io), coach_sock(io) {
-    recv_buf.resize(kMaxDatagram + 1);
     says.reserve(64);
     for (auto& t : last_type) t = 0;
   }
@@ -128,9 +131,8 @@ struct Server::Impl {
   void send(Client& c, TextBuffer& b) {
     if (!c.alive) return;
     b.put_nul();
-    boost::system::error_code ec;
     if (c.compression < 0) {
-      c.sock.send_to(asio::buffer(b.data(), b.size()), c.peer, 0, ec);
+      outbox.add(c.sock.native_handle(), b.data(), b.size());
       return;
     }
     // Compressed: every datagram is its own zlib stream, sync-flushed, NUL included.
@@ -144,7 +146,7 @@ struct Server::Impl {
     const int r = deflate(&z, Z_SYNC_FLUSH);
     const std::size_t n = zbuf.size() - z.avail_out;
     deflateEnd(&z);
-    if (r == Z_OK) c.sock.send_to(asio::buffer(zbuf.data(), n), c.peer, 0, ec);
+    if (r == Z_OK) outbox.add(c.sock.native_handle(), zbuf.data(), n);
   }
 
   /// (compression N): reply uncompressed, then compress both directions.
@@ -209,6 +211,10 @@ struct Server::Impl {
     if (!bind(player_sock, sp().port, error) || !bind(trainer_sock, sp().coach_port, error) ||
         !bind(coach_sock, sp().olcoach_port, error))
       return false;
+    if (epoll.fd < 0) { error = std::string("cannot create an epoll set: ") + std::strerror(errno); return false; }
+    watch(player_sock.native_handle(), 0);
+    watch(trainer_sock.native_handle(), 1);
+    watch(coach_sock.native_handle(), 2);
     if (sp().game_logging) {
       std::string path = cfg.game_log_file;
       if (path.empty()) {
@@ -235,8 +241,12 @@ struct Server::Impl {
     c->sock.open(udp::v4(), ec);
     if (!ec) c->sock.bind(udp::endpoint(player_sock.local_endpoint().address(), 0), ec);
     if (!ec) c->sock.non_blocking(true, ec);
+    // Connected: the kernel keeps the route, sends need no address, and only the peer's
+    // datagrams reach this socket.
+    if (!ec) c->sock.connect(peer, ec);
     if (ec) return nullptr;
     c->peer = peer;
+    watch(c->sock.native_handle(), 3 + clients.size());
     clients.push_back(std::move(c));
     return clients.back().get();
   }
@@ -249,32 +259,51 @@ struct Server::Impl {
 
   /// Waits up to timeout_ms for datagrams on any socket and handles all that arrived.
   void poll_once(int timeout_ms) {
-    pfds.clear();
-    pfds.push_back({player_sock.native_handle(), POLLIN, 0});
-    pfds.push_back({trainer_sock.native_handle(), POLLIN, 0});
-    pfds.push_back({coach_sock.native_handle(), POLLIN, 0});
-    const std::size_t n_clients = clients.size();
-    for (const auto& c : clients) pfds.push_back({c->alive ? c->sock.native_handle() : -1, POLLIN, 0});
-    const int r = ::poll(pfds.data(), pfds.size(), std::max(0, timeout_ms));
-    if (r <= 0) return;
-    if (pfds[0].revents) drain(player_sock, [this](std::string_view d, const udp::endpoint& from) { on_player_port(d, from); });
-    if (pfds[1].revents) drain(trainer_sock, [this](std::string_view d, const udp::endpoint& from) { on_trainer_port(d, from); });
-    if (pfds[2].revents) drain(coach_sock, [this](std::string_view d, const udp::endpoint& from) { on_coach_port(d, from); });
-    for (std::size_t i = 0; i < n_clients; ++i) {
-      if (!pfds[3 + i].revents) continue;
-      Client* c = clients[i].get();
-      drain(c->sock, [this, c](std::string_view d, const udp::endpoint&) { on_client(*c, d); });
+    outbox.flush();
+    poll_and_handle(timeout_ms);
+    outbox.flush();  // replies go out before the loop waits or steps again
+  }
+
+  // One epoll set for the life of the server: the three shared ports (tags 0-2) and every
+  // client socket (tag 3 + its index in `clients`), so a wait costs what is ready, not what is
+  // open (a poll(2) over 25 sockets ran twice per step before).
+  void watch(int fd, std::uint64_t tag) {
+    epoll_event ev{};
+    ev.events = EPOLLIN;
+    ev.data.u64 = tag;
+    ::epoll_ctl(epoll.fd, EPOLL_CTL_ADD, fd, &ev);
+  }
+
+  void poll_and_handle(int timeout_ms) {
+    const int r = ::epoll_wait(epoll.fd, events.data(), static_cast<int>(events.size()), std::max(0, timeout_ms));
+    for (int k = 0; k < r; ++k) {
+      const std::uint64_t tag = events[static_cast<std::size_t>(k)].data.u64;
+      if (tag == 0) drain(player_sock, [this](std::string_view d, const udp::endpoint& from) { on_player_port(d, from); });
+      else if (tag == 1) drain(trainer_sock, [this](std::string_view d, const udp::endpoint& from) { on_trainer_port(d, from); });
+      else if (tag == 2) drain(coach_sock, [this](std::string_view d, const udp::endpoint& from) { on_coach_port(d, from); });
+      else if (tag - 3 < clients.size()) {
+        Client* c = clients[tag - 3].get();
+        if (!c->alive) {  // gone (bye, reconnected elsewhere): stop watching, drop what it sent
+          ::epoll_ctl(epoll.fd, EPOLL_CTL_DEL, c->sock.native_handle(), nullptr);
+          continue;
+        }
+        drain(c->sock, [this, c](std::string_view d, const udp::endpoint&) { on_client(*c, d); });
+      }
     }
   }
 
+  /// Handles what the socket holds now: one recvmmsg per batch, no trailing EAGAIN call.
   template <class F>
   void drain(udp::socket& s, F&& handle) {
-    for (int k = 0; k < 256; ++k) {
-      udp::endpoint from;
-      boost::system::error_code ec;
-      const std::size_t n = s.receive_from(asio::buffer(recv_buf.data(), kMaxDatagram), from, 0, ec);
-      if (ec) return;
-      handle(std::string_view(recv_buf.data(), n), from);
+    for (int round = 0; round < 16; ++round) {
+      const std::size_t n = reader.read(s.native_handle());
+      for (std::size_t i = 0; i < n; ++i) {
+        udp::endpoint from;
+        std::memcpy(from.data(), &reader.from(i), sizeof(sockaddr_in));
+        from.resize(sizeof(sockaddr_in));
+        handle(reader.datagram(i), from);
+      }
+      if (n < reader.batch()) return;
     }
   }
 
@@ -1143,6 +1172,7 @@ struct Server::Impl {
   void run() {
     if (sp().synch_mode) run_synch();
     else run_normal();
+    outbox.flush();
     if (!finished) finish(stop.load() ? "stopped" : "game_over");
     result.team_l = team_name[0];
     result.team_r = team_name[1];
@@ -1181,8 +1211,13 @@ struct Server::Impl {
   asio::io_context io;
   udp::socket player_sock, trainer_sock, coach_sock;
   std::vector<std::unique_ptr<Client>> clients;
-  std::vector<pollfd> pfds;
-  std::vector<char> recv_buf;
+  struct EpollFd {
+    int fd = ::epoll_create1(EPOLL_CLOEXEC);
+    ~EpollFd() { if (fd >= 0) ::close(fd); }
+  } epoll;
+  std::array<epoll_event, 64> events{};
+  DatagramOutbox outbox;
+  DatagramReader reader{16, kMaxDatagram};
   std::vector<char> zbuf, unzbuf;   // compression buffers, grown once
   TextBuffer out;
   ParsedDatagram parsed;
