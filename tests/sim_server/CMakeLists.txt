@@ -1,6 +1,7 @@
 find_package(ZLIB REQUIRED)  # the compression test decodes server datagrams
 add_executable(sim_server_test
   command_parser_test.cpp
+  datagram_batch_test.cpp
   game_log_test.cpp
   init_parser_test.cpp
   param_messages_test.cpp

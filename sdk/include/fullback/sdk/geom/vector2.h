@@ -27,7 +27,8 @@ struct Vec2 {
   constexpr Vec2& operator*=(double s) { x *= s; y *= s; return *this; }
   constexpr bool operator==(const Vec2&) const = default;
 
-  double length() const { return std::hypot(x, y); }
+  // sqrt(x² + y²) as rcssserver and librcsc compute it (hypot is slower and rounds differently).
+  double length() const { return std::sqrt(x * x + y * y); }
   constexpr double length2() const { return x * x + y * y; }
   double dist(Vec2 o) const { return (*this - o).length(); }
   constexpr double dist2(Vec2 o) const { return (*this - o).length2(); }
