@@ -93,6 +93,7 @@ ChainConfig ChainConfig::from_params(const Params& p) {
   c.dribble_dists = r.samples("dribble_dists", {3.0, 6.0, 9.0}, 0.5, 30.0);
   c.dribble_angles = r.samples("dribble_angles", {-60.0, -30.0, 0.0, 30.0, 60.0}, -180.0, 180.0);
   c.dribble_speed = d("dribble_speed", 0.75, 0.1, 1.2);
+  c.dribble_dash_steps_max = i("dribble_dash_steps_max", 5, 1, 10);
   c.hold_steps = i("hold_steps", 2, 1, 10);
   c.shoot_max_dist = d("shoot_max_dist", 28.0, 1.0, 60.0);
   c.shoot_points = i("shoot_points", 9, 1, kMaxSamples);

@@ -1,9 +1,13 @@
 // kick plugin "chain" (fullback-kick-chain.so): best-first search over action chains of the
 // ball holder (pass / dribble / hold / shoot, depth >= 2 on a predicted state with advancing
 // opponents), then the chain's first action through the SDK skills. See docs/kick_chain.md.
+#include <cstdio>
+#include <cstdlib>
+
 #include <fullback/kick_chain/chain_config.h>
 #include <fullback/kick_chain/chain_search.h>
 #include <fullback/kick_chain/execute.h>
+#include <fullback/kick_chain/generators.h>
 #include <fullback/sdk/plugin.h>
 
 namespace {
@@ -17,12 +21,44 @@ class ChainKick final : public KickBehaviour {
   ChainKick(const PluginContext&, const Params& p) : planner_(kick_chain::ChainConfig::from_params(p)) {}
 
   KickDecision decide(const WorldView& w, Actions& act) override {
-    if (!planner_.plan(w)) return kick_chain::execute(planner_.scene(), nullptr, w, act);
-    return kick_chain::execute(planner_.scene(), planner_.search().first_action(), w, act);
+    // Kicks right after our restart kick (no dash in between) still count as the restart's
+    // (a few cycles of play on at most: a smart kick takes up to three).
+    const bool follow_up = restart_kicks_ > 0 && restart_kicks_ < 4 && w.time() >= last_time_ && w.time() - last_time_ <= 1;
+    const bool restart_now = !w.is_play_on() && w.is_our_set_play();
+    last_time_ = w.time();
+    if (!planner_.plan(w, follow_up)) {
+      restart_kicks_ = 0;
+      return kick_chain::execute(planner_.scene(), planner_.search().config(), nullptr, w, act);
+    }
+    restart_kicks_ = restart_now ? 1 : (follow_up ? restart_kicks_ + 1 : 0);
+    const auto& search = planner_.search();
+    const double carry = kick_chain::carry_length(search.path_to(search.best()), planner_.root().ball);
+    KickDecision d = kick_chain::execute(planner_.scene(), search.config(), search.first_action(), w, act, carry);
+    if (trace_) trace(w, d);
+    return d;
   }
 
  private:
+  // One line per decision on stderr (FULLBACK_CHAIN_TRACE set): the label, the chosen chain and
+  // the best direct shot's success, for reading a match's kicks next to its .rcg.
+  void trace(const WorldView& w, const KickDecision& d) const {
+    const auto& s = planner_.search();
+    const auto p = s.path_to(s.best());
+    const auto shot = kick_chain::best_shot(planner_.scene(), s.config(), planner_.root(), true);
+    std::fprintf(stderr, "CHAIN t=%d u=%d ball=%.1f,%.1f cat=%d desc=%s tgt=%.1f,%.1f spd=%.2f val=%.1f len=%d shot=%.2f path=",
+                 w.time(), w.self().unum, w.ball().pos.x, w.ball().pos.y, static_cast<int>(d.category),
+                 d.description.c_str(), d.target.x, d.target.y, d.first_kick_speed, s.best_value(), p.length, shot.success);
+    for (int i = 0; i < p.length; ++i) {
+      const auto& a = *p.actions[static_cast<std::size_t>(i)];
+      std::fprintf(stderr, "%s%s(%.2f)", i ? "|" : "", kick_chain::action_kind_name(a.kind), a.success);
+    }
+    std::fputc('\n', stderr);
+  }
+
   kick_chain::ChainPlanner planner_;
+  int last_time_ = -10;        // cycle of the last decision
+  int restart_kicks_ = 0;      // consecutive decisions under the restart rules
+  bool trace_ = std::getenv("FULLBACK_CHAIN_TRACE") != nullptr;  // read once, at creation
 };
 
 }  // namespace

@@ -6,7 +6,7 @@
 namespace fullback::kick_chain {
 
 void generate_dribbles(const Scene& sc, const ChainConfig& cfg, const PredictState& s, int depth, ActionBuffer& out) {
-  if (depth > cfg.dribble_max_depth) return;
+  if (depth > cfg.dribble_max_depth || (depth == 1 && sc.restart)) return;
   const Vec2 from = s.ball;
   BallPath path;
   for (double ang : cfg.dribble_angles) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <variant>
 
+#include <fullback/sdk/geom/angle.h>
 #include <fullback/sdk/geom/segment.h>
 #include <fullback/sdk/skills/actions_bridge.h>
 #include <fullback/sdk/skills/dribble.h>
@@ -73,12 +74,34 @@ KickDecision hold(const WorldView& w, Actions& act) {
 
 }  // namespace
 
-KickDecision execute(const Scene& sc, const ChainAction* a, const WorldView& w, Actions& act) {
+double carry_length(const ChainPath& path, Vec2 ball) {
+  double len = 0.0;
+  Vec2 from = ball;
+  double first_dir = 0.0;
+  for (int i = 0; i < path.length; ++i) {
+    const ChainAction& a = *path.actions[static_cast<std::size_t>(i)];
+    if (a.kind != ActionKind::Dribble) break;
+    const double dir = (a.target - from).dir_deg();
+    if (i == 0) first_dir = dir;
+    else if (std::fabs(normalize_deg(dir - first_dir)) > 40.0) break;
+    len += from.dist(a.target);
+    from = a.target;
+  }
+  return len;
+}
+
+KickDecision execute(const Scene& sc, const ChainConfig& cfg, const ChainAction* a, const WorldView& w, Actions& act,
+                     double carry_len) {
   const WorldState& ws = w.state();
   if (a == nullptr || a->kind == ActionKind::Hold) return hold(w, act);
   if (a->kind == ActionKind::Dribble) {
     CommandSet tmp;
-    const skills::DribbleResult r = skills::dribble(ws, a->target, tmp);
+    // A long dribble into free space kicks the ball farther ahead (more dashes per kick): the
+    // dribbler runs at nearly full speed instead of stopping to kick every third cycle.
+    skills::DribbleOptions opt;
+    const double len = std::max(carry_len, ws.ball.pos.dist(a->target));
+    opt.dash_steps = std::clamp(static_cast<int>(std::lround(len / 1.5)), 1, cfg.dribble_dash_steps_max);
+    const skills::DribbleResult r = skills::dribble(ws, a->target, opt, tmp);
     if (r.action == skills::DribbleAction::None || !tmp.has_body()) return hold(w, act);
     skills::forward_body(tmp, act);
     double dir = a->first_dir, speed = 0.0;

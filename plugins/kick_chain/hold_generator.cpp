@@ -5,7 +5,7 @@
 namespace fullback::kick_chain {
 
 void generate_hold(const Scene& sc, const ChainConfig& cfg, const PredictState& s, int depth, ActionBuffer& out) {
-  if (depth > cfg.hold_max_depth) return;
+  if (depth > cfg.hold_max_depth || (depth == 1 && sc.restart)) return;
   BallPath path;
   path.steps = cfg.hold_steps;
   for (int n = 0; n <= path.steps; ++n) path.pos[static_cast<std::size_t>(n)] = s.ball;

@@ -64,6 +64,7 @@ struct ChainConfig {
   Samples dribble_dists;
   Samples dribble_angles;          ///< degrees from the attack direction
   double dribble_speed = 0.75;     ///< metres per cycle with the ball (kicks included)
+  int dribble_dash_steps_max = 5;  ///< execution: dashes after each dribble kick, for the longest dribbles
   int hold_steps = 2;
   // Shoot.
   double shoot_max_dist = 28.0;
@@ -115,6 +116,7 @@ inline constexpr std::array kChainParamSpecs{
     ParamSpec{"dribble_dists", "double[]", "[3.0, 6.0, 9.0]", "dribble lengths, m"},
     ParamSpec{"dribble_angles", "double[]", "[-60.0, -30.0, 0.0, 30.0, 60.0]", "dribble directions from +x, degrees"},
     ParamSpec{"dribble_speed", "double", "0.75", "metres per cycle with the ball"},
+    ParamSpec{"dribble_dash_steps_max", "int", "5", "dashes after a dribble kick (execution), scaled by the dribble's length, 1..10"},
     ParamSpec{"hold_steps", "int", "2", "cycles a hold keeps the ball"},
     ParamSpec{"shoot_max_dist", "double", "28.0", "no shots from farther, m"},
     ParamSpec{"shoot_points", "int", "9", "points sampled across the goal mouth, 1..12"},

@@ -64,9 +64,11 @@ class ChainSearch {
 class ChainPlanner {
  public:
   explicit ChainPlanner(const ChainConfig& cfg) : search_(cfg) {}
-  /// False when the world is not usable (nothing searched).
-  bool plan(const WorldView& w) {
+  /// False when the world is not usable (nothing searched). `restart_follow_up`: the holder took
+  /// our restart last cycle and kicks on (the restart rules still apply).
+  bool plan(const WorldView& w, bool restart_follow_up = false) {
     if (!build_scene(w, search_.config(), scene_, root_)) return false;
+    scene_.restart = restart_follow_up || (!w.is_play_on() && w.is_our_set_play());
     search_.run(scene_, root_);
     return true;
   }

@@ -68,6 +68,9 @@ struct Scene {
   // The real kick at the root: what one kick can give in a direction.
   Vec2 root_ball_vel;
   double root_max_accel = 0;   ///< largest acceleration of one kick from the real ball position
+  /// The holder takes our restart (or continues its kicks): kicking the ball again after a dash
+  /// is a free-kick fault, so the first action must send the ball away (no dribble, no hold).
+  bool restart = false;
   const WorldState* world = nullptr;  ///< the real state (root execution only; never read in the search)
 };
 

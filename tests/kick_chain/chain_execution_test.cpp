@@ -1,0 +1,94 @@
+// Executing the chosen action: restart rules (no second touch after a dash), dribble pace.
+#include <gtest/gtest.h>
+
+#include <variant>
+
+#include <fullback/kick_chain/execute.h>
+#include <fullback/sdk/skills/dribble.h>
+
+#include "chain_test_util.h"
+
+namespace {
+
+using namespace fullback;
+using chain_test::plugin;
+using testkit::Scenario;
+using Cat = KickDecision::Category;
+
+// Free space ahead on the right wing; the only teammate stands behind: in play on the holder
+// dribbles forward, but on our kick-in a dribble (kick, dash, kick) is a free-kick fault.
+Scenario wing_restart(PlayMode m) {
+  return Scenario{}
+      .time(200)
+      .play_mode(m)
+      .self(7, {0, -33.4}, 90.0)
+      .ball({0, -33.9})
+      .teammate(3, {-9, -22})
+      .opponent(1, {50, 0}, true)
+      .opponent(6, {-2, -10})
+      .opponent(8, {20, -5});
+}
+
+TEST(ChainExecution, InPlayOnTheWingerDribblesForward) {
+  const auto d = testkit::run_decision(plugin(), chain_test::params(), wing_restart(PlayMode::PlayOn));
+  ASSERT_TRUE(d.kick);
+  EXPECT_EQ(d.kick->category, Cat::Dribble) << d.kick->label();
+}
+
+TEST(ChainExecution, OurKickInIsPassedNeverDribbledOrHeld) {
+  const auto d = testkit::run_decision(plugin(), chain_test::params(), wing_restart(PlayMode::KickIn_l));
+  ASSERT_TRUE(d.kick);
+  EXPECT_TRUE(d.kick->category == Cat::Pass || d.kick->category == Cat::Clear) << d.kick->label();
+  EXPECT_TRUE(std::holds_alternative<Kick>(d.commands.body));
+}
+
+TEST(ChainExecution, KicksRightAfterOurRestartKickKeepTheRestartRules) {
+  // The restart kick parked the ball (a multi-kick pass); the next cycle is play on, with no dash
+  // in between: a dribble now would be a second touch after a dash. Later it is free again.
+  testkit::TestContext ctx;
+  auto obj = testkit::create_plugin(plugin(), chain_test::params(), ctx);
+  const auto first = testkit::decide_once(*obj, wing_restart(PlayMode::KickIn_l));
+  ASSERT_TRUE(first.kick);
+  const auto next = testkit::decide_once(*obj, wing_restart(PlayMode::PlayOn).time(201));
+  ASSERT_TRUE(next.kick);
+  EXPECT_NE(next.kick->category, Cat::Dribble) << next.kick->label();
+  EXPECT_NE(next.kick->category, Cat::Hold) << next.kick->label();
+  const auto later = testkit::decide_once(*obj, wing_restart(PlayMode::PlayOn).time(230));
+  ASSERT_TRUE(later.kick);
+  EXPECT_EQ(later.kick->category, Cat::Dribble) << later.kick->label();
+}
+
+TEST(ChainExecution, CarryLengthFollowsTheDribblesOfOneDirection) {
+  using namespace kick_chain;
+  ChainAction a, b, c, p;
+  a.kind = b.kind = c.kind = ActionKind::Dribble;
+  a.target = {3, 0};
+  b.target = {6, 0.5};
+  c.target = {7, 3.5};  // turns away by more than 40 degrees: the run ends before it
+  p.kind = ActionKind::DirectPass;
+  ChainPath path;
+  path.actions = {&a, &b, &c};
+  path.length = 3;
+  EXPECT_NEAR(carry_length(path, {0, 0}), 3.0 + Vec2(3, 0.5).length(), 1e-9);
+  path.actions = {&p, &a};
+  path.length = 2;
+  EXPECT_EQ(carry_length(path, {0, 0}), 0.0);
+}
+
+TEST(ChainExecution, LongFreeDribbleKicksTheBallFartherAheadThanAShortOne) {
+  // Nobody near: the chain dribbles on and on; the first kick sends the ball farther than the
+  // default two-dash dribble kick, so the dribbler runs instead of stopping every third cycle.
+  const auto s = Scenario{}.self(9, {-10, 0}, 0.0).ball({-9.4, 0}).opponent(1, {50, 0}, true).opponent(5, {30, 20});
+  const auto d = testkit::run_decision(plugin(), chain_test::params(), s);
+  ASSERT_TRUE(d.kick);
+  ASSERT_EQ(d.kick->category, Cat::Dribble) << d.kick->label();
+  CommandSet short_cmd;
+  const auto r = skills::dribble(s.state(), d.kick->target, short_cmd);
+  ASSERT_EQ(r.action, skills::DribbleAction::Kick);
+  const Kick* k = std::get_if<Kick>(&d.commands.body);
+  const Kick* ks = std::get_if<Kick>(&short_cmd.body);
+  ASSERT_TRUE(k && ks);
+  EXPECT_GT(k->power, ks->power + 5.0) << d.kick->label();
+}
+
+}  // namespace
