@@ -28,12 +28,12 @@ class ChainKick final : public KickBehaviour {
     last_time_ = w.time();
     if (!planner_.plan(w, follow_up)) {
       restart_kicks_ = 0;
-      return kick_chain::execute(planner_.scene(), planner_.search().config(), nullptr, w, act);
+      return kick_chain::execute(planner_.scene(), planner_.search().config(), nullptr, nullptr, w, act);
     }
     restart_kicks_ = restart_now ? 1 : (follow_up ? restart_kicks_ + 1 : 0);
     const auto& search = planner_.search();
     const double carry = kick_chain::carry_length(search.path_to(search.best()), planner_.root().ball);
-    KickDecision d = kick_chain::execute(planner_.scene(), search.config(), search.first_action(), w, act, carry);
+    KickDecision d = kick_chain::execute(planner_.scene(), search.config(), &planner_.root(), search.first_action(), w, act, carry);
     if (trace_) trace(w, d);
     return d;
   }

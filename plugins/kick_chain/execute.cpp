@@ -4,6 +4,8 @@
 #include <cmath>
 #include <variant>
 
+#include <fullback/kick_chain/generators.h>
+#include <fullback/kick_chain/reach_model.h>
 #include <fullback/sdk/geom/angle.h>
 #include <fullback/sdk/geom/segment.h>
 #include <fullback/sdk/skills/actions_bridge.h>
@@ -62,10 +64,10 @@ KickDecision clear_ball(const WorldView& w, Actions& act) {
   return label(Cat::Clear, 0, "clear", best, (best - ball).dir_deg(), w.server_params().ball_speed_max);
 }
 
-KickDecision hold(const WorldView& w, Actions& act) {
+KickDecision hold(const WorldView& w, Actions& act, double min_clearance = -1e9) {
   CommandSet tmp;
   const skills::HoldPlan plan = skills::hold_ball(w.state(), tmp);
-  if (!plan.ok) return clear_ball(w, act);
+  if (!plan.ok || plan.clearance < min_clearance) return clear_ball(w, act);
   skills::forward_body(tmp, act);
   const double decay = w.server_params().ball_decay;
   const Vec2 first = plan.ball_vel_next / (decay > 0 ? decay : 1.0);
@@ -90,17 +92,29 @@ double carry_length(const ChainPath& path, Vec2 ball) {
   return len;
 }
 
-KickDecision execute(const Scene& sc, const ChainConfig& cfg, const ChainAction* a, const WorldView& w, Actions& act,
+KickDecision execute(const Scene& sc, const ChainConfig& cfg, const PredictState* root, const ChainAction* a, const WorldView& w, Actions& act,
                      double carry_len) {
   const WorldState& ws = w.state();
+  ChainAction last_shot;
+  if (a == nullptr && root != nullptr && !sc.restart) {
+    // Nothing is likely enough: the holder is pressed. In range, a shot (the lane the opponents
+    // reach latest) beats losing the ball; elsewhere hold only when the opponents cannot get to
+    // the held ball, else kick it away.
+    int margin = 0;
+    last_shot = last_resort_shot(sc, cfg, *root, margin);
+    if (margin > -kNever && margin >= -cfg.last_resort_shot_margin) a = &last_shot;
+    else return hold(w, act, cfg.pressed_hold_clearance);
+  }
   if (a == nullptr || a->kind == ActionKind::Hold) return hold(w, act);
   if (a->kind == ActionKind::Dribble) {
     CommandSet tmp;
-    // A long dribble into free space kicks the ball farther ahead (more dashes per kick): the
-    // dribbler runs at nearly full speed instead of stopping to kick every third cycle.
+    // The chain timed the dribble at dribble_speed, kicks included: one kick, then the dashes
+    // that cover the run (a long run into free space kicks the ball farther ahead), so the
+    // dribbler runs instead of stopping to kick every other cycle.
     skills::DribbleOptions opt;
     const double len = std::max(carry_len, ws.ball.pos.dist(a->target));
-    opt.dash_steps = std::clamp(static_cast<int>(std::lround(len / 1.5)), 1, cfg.dribble_dash_steps_max);
+    const int cycles = static_cast<int>(std::ceil(len / std::max(cfg.dribble_speed, 0.1) - 1e-6));
+    opt.dash_steps = std::clamp(cycles - 1, 1, cfg.dribble_dash_steps_max);
     const skills::DribbleResult r = skills::dribble(ws, a->target, opt, tmp);
     if (r.action == skills::DribbleAction::None || !tmp.has_body()) return hold(w, act);
     skills::forward_body(tmp, act);

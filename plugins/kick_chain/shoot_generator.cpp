@@ -51,6 +51,41 @@ ChainAction best_shot(const Scene& sc, const ChainConfig& cfg, const PredictStat
   return best;
 }
 
+ChainAction last_resort_shot(const Scene& sc, const ChainConfig& cfg, const PredictState& s, int& margin) {
+  ChainAction best;
+  best.kind = ActionKind::Shoot;
+  best.success = 0.0;
+  margin = -kNever;
+  const Vec2 from = s.ball;
+  if (from.dist(Vec2{52.5, 0.0}) > cfg.shoot_max_dist || from.x > 52.5) return best;
+  const double half = std::max(sc.goal_half_width - 0.7, 0.0);
+  const int n = cfg.shoot_points;
+  BallPath path;
+  for (int k = 0; k < n; ++k) {
+    const Vec2 target{52.5, n == 1 ? 0.0 : -half + 2.0 * half * k / (n - 1)};
+    const double dist = from.dist(target);
+    const Vec2 dir = (target - from) / std::max(dist, 1e-6);
+    const double speed = one_kick_speed(sc, cfg, true, dir);
+    if (speed < 1.0) continue;
+    const int steps = skills::ball_steps_to_travel(speed, dist, sc.ball_decay);
+    if (steps < 1 || steps > kMaxSteps) continue;
+    fill_kick_path(sc, from, dir * speed, steps, path);
+    const int m = opponents_reach(sc, cfg, s, path, 0, false) - steps;
+    if (m > margin) {
+      margin = m;
+      best.from = best.to = static_cast<std::int8_t>(s.holder);
+      best.target = target;
+      best.first_speed = speed;
+      best.first_dir = dir.dir_deg();
+      best.kicks = 1;
+      best.steps = steps;
+      best.success = success_from_margin(m, cfg.risk_steepness);
+      best.final = true;
+    }
+  }
+  return best;
+}
+
 void generate_shoot(const Scene& sc, const ChainConfig& cfg, const PredictState& s, int depth, ActionBuffer& out) {
   if (depth > cfg.shoot_max_depth) return;
   const ChainAction shot = best_shot(sc, cfg, s, depth == 1);

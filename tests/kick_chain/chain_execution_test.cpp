@@ -92,3 +92,48 @@ TEST(ChainExecution, LongFreeDribbleKicksTheBallFartherAheadThanAShortOne) {
 }
 
 }  // namespace
+
+namespace {
+
+// Two opponents on the holder and the goalie in the middle of the goal: no action is likely
+// enough (min_success), the chain's tree is empty.
+Scenario pressed_at(Vec2 self) {
+  return Scenario{}
+      .self(9, self, 0.0)
+      .ball(self + Vec2{0.6, 0.0})
+      .opponent(1, {51.5, 0}, true)
+      .opponent(4, self + Vec2{1.2, 0.9})
+      .opponent(5, self + Vec2{1.1, -1.0})
+      .opponent(6, self + Vec2{-0.4, 1.3});
+}
+
+TEST(ChainExecution, PressedInRangeShootsInsteadOfHolding) {
+  const auto s = pressed_at({38, -4});
+  kick_chain::ChainPlanner planner(chain_test::config());
+  ASSERT_TRUE(planner.plan(s.view()));
+  ASSERT_EQ(planner.search().first_action(), nullptr) << chain_test::describe(planner.search());
+  const auto d = testkit::run_decision(plugin(), chain_test::params(), s);
+  ASSERT_TRUE(d.kick);
+  EXPECT_EQ(d.kick->category, Cat::Shoot) << d.kick->label();
+  EXPECT_NEAR(d.kick->target.x, 52.5, 1e-9);
+  EXPECT_TRUE(std::holds_alternative<Kick>(d.commands.body));
+  // Without the last resort (no margin accepted and any hold clearance) the pressed holder holds.
+  const auto old = testkit::run_decision(plugin(), chain_test::params("last_resort_shot_margin = 0\npressed_hold_clearance = -10.0"), s);
+  ASSERT_TRUE(old.kick);
+  EXPECT_NE(old.kick->category, Cat::Shoot) << old.kick->label();
+}
+
+TEST(ChainExecution, PressedFarFromGoalClearsWhenHoldingWouldLoseTheBall) {
+  const auto s = pressed_at({-5, 10});
+  kick_chain::ChainPlanner planner(chain_test::config());
+  ASSERT_TRUE(planner.plan(s.view()));
+  ASSERT_EQ(planner.search().first_action(), nullptr) << chain_test::describe(planner.search());
+  const auto d = testkit::run_decision(plugin(), chain_test::params("pressed_hold_clearance = 5.0"), s);
+  ASSERT_TRUE(d.kick);
+  EXPECT_EQ(d.kick->category, Cat::Clear) << d.kick->label();
+  const auto lax = testkit::run_decision(plugin(), chain_test::params("pressed_hold_clearance = -10.0"), s);
+  ASSERT_TRUE(lax.kick);
+  EXPECT_EQ(lax.kick->category, Cat::Hold) << lax.kick->label();
+}
+
+}  // namespace

@@ -70,6 +70,8 @@ struct ChainConfig {
   double shoot_max_dist = 28.0;
   int shoot_points = 9;
   double shoot_speed = 3.0;
+  int last_resort_shot_margin = 3;    ///< pressed, nothing likely: shoot if no opponent is this many cycles early
+  double pressed_hold_clearance = 0.3;  ///< pressed, no shot: hold only with this clearance (m), else clear
   // Intercept model.
   double opponent_dist_bonus = 0.5;   ///< opponents reach this much farther than their kickable area
   double opponent_reach_per_count = 0.2;  ///< + metres per cycle an opponent was not seen (up to 5)
@@ -121,6 +123,8 @@ inline constexpr std::array kChainParamSpecs{
     ParamSpec{"shoot_max_dist", "double", "28.0", "no shots from farther, m"},
     ParamSpec{"shoot_points", "int", "9", "points sampled across the goal mouth, 1..12"},
     ParamSpec{"shoot_speed", "double", "3.0", "first speed of a shot (capped by what the kicks reach)"},
+    ParamSpec{"last_resort_shot_margin", "int", "3", "pressed holder, nothing likely: shoot unless an opponent gets to the shot this many cycles before it scores"},
+    ParamSpec{"pressed_hold_clearance", "double", "0.3", "pressed holder, no shot: hold only when the held ball stays this far (m) beyond the opponents' reach, else clear"},
     ParamSpec{"opponent_dist_bonus", "double", "0.5", "opponents reach this much beyond their kickable area, m"},
     ParamSpec{"opponent_reach_per_count", "double", "0.2", "+ m of reach per cycle an opponent was not seen (<= 5)"},
     ParamSpec{"opponent_turn_steps", "int", "1", "cycles an opponent loses before dashing"},

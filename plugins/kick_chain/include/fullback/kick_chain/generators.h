@@ -41,6 +41,11 @@ void generate_shoot(const Scene& sc, const ChainConfig& cfg, const PredictState&
 /// The best shot from the holder of s (success 0 when none); used by the generator and the evaluator.
 ChainAction best_shot(const Scene& sc, const ChainConfig& cfg, const PredictState& s, bool root);
 
+/// The one-kick shot (from the root) whose first opponent arrives latest relative to the ball,
+/// even when it arrives first: what a pressed holder in range shoots when nothing else is
+/// possible. `margin` gets that step margin; success 0 when out of range.
+ChainAction last_resort_shot(const Scene& sc, const ChainConfig& cfg, const PredictState& s, int& margin);
+
 /// All generators, each gated by its max depth.
 void generate_all(const Scene& sc, const ChainConfig& cfg, const PredictState& s, int depth, ActionBuffer& out);
 
