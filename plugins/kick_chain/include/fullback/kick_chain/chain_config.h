@@ -64,11 +64,14 @@ struct ChainConfig {
   Samples dribble_dists;
   Samples dribble_angles;          ///< degrees from the attack direction
   double dribble_speed = 0.75;     ///< metres per cycle with the ball (kicks included)
+  int dribble_dash_steps_max = 5;  ///< execution: dashes after each dribble kick, for the longest dribbles
   int hold_steps = 2;
   // Shoot.
   double shoot_max_dist = 28.0;
   int shoot_points = 9;
   double shoot_speed = 3.0;
+  int last_resort_shot_margin = 3;    ///< pressed, nothing likely: shoot if no opponent is this many cycles early
+  double pressed_hold_clearance = 0.3;  ///< pressed, no shot: hold only with this clearance (m), else clear
   // Intercept model.
   double opponent_dist_bonus = 0.5;   ///< opponents reach this much farther than their kickable area
   double opponent_reach_per_count = 0.2;  ///< + metres per cycle an opponent was not seen (up to 5)
@@ -115,10 +118,13 @@ inline constexpr std::array kChainParamSpecs{
     ParamSpec{"dribble_dists", "double[]", "[3.0, 6.0, 9.0]", "dribble lengths, m"},
     ParamSpec{"dribble_angles", "double[]", "[-60.0, -30.0, 0.0, 30.0, 60.0]", "dribble directions from +x, degrees"},
     ParamSpec{"dribble_speed", "double", "0.75", "metres per cycle with the ball"},
+    ParamSpec{"dribble_dash_steps_max", "int", "5", "dashes after a dribble kick (execution), scaled by the dribble's length, 1..10"},
     ParamSpec{"hold_steps", "int", "2", "cycles a hold keeps the ball"},
     ParamSpec{"shoot_max_dist", "double", "28.0", "no shots from farther, m"},
     ParamSpec{"shoot_points", "int", "9", "points sampled across the goal mouth, 1..12"},
     ParamSpec{"shoot_speed", "double", "3.0", "first speed of a shot (capped by what the kicks reach)"},
+    ParamSpec{"last_resort_shot_margin", "int", "3", "pressed holder, nothing likely: shoot unless an opponent gets to the shot this many cycles before it scores"},
+    ParamSpec{"pressed_hold_clearance", "double", "0.3", "pressed holder, no shot: hold only when the held ball stays this far (m) beyond the opponents' reach, else clear"},
     ParamSpec{"opponent_dist_bonus", "double", "0.5", "opponents reach this much beyond their kickable area, m"},
     ParamSpec{"opponent_reach_per_count", "double", "0.2", "+ m of reach per cycle an opponent was not seen (<= 5)"},
     ParamSpec{"opponent_turn_steps", "int", "1", "cycles an opponent loses before dashing"},
