@@ -25,10 +25,17 @@ int main(int argc, char** argv) {
     return 0;
   }
   const std::string result_file = cfg->result_file;
+  const bool quiet = cfg->quiet;
   Server server(std::move(*cfg));
   if (!server.open(error)) {
     std::fprintf(stderr, "fullback-sim: %s\n", error.c_str());
     return 1;
+  }
+  // Port 0 lets the system choose; this line says which, so scripts and tests can connect.
+  if (!quiet) {
+    std::printf("fullback-sim: player port %u, trainer port %u, online coach port %u\n", unsigned{server.player_port()},
+                unsigned{server.trainer_port()}, unsigned{server.coach_port()});
+    std::fflush(stdout);
   }
   g_server = &server;
   std::signal(SIGINT, on_signal);
