@@ -69,9 +69,13 @@ struct PlayerSession::Impl {
 
   void console(LogLevel level, const char* fmt, const std::string& a) const {
     if (!shows(level)) return;
-    std::fprintf(stderr, "fullback-player %s %s: ", opt.team.c_str(), unum > 0 ? std::to_string(unum).c_str() : "?");
-    std::fprintf(stderr, fmt, a.c_str());
-    std::fputc('\n', stderr);
+    // One write: a team's players share the console, and their lines must not interleave.
+    char text[1024];
+    std::snprintf(text, sizeof text, fmt, a.c_str());
+    std::string line = "fullback-player " + opt.team + " " + (unum > 0 ? std::to_string(unum) : "?") + ": ";
+    line += text;
+    line += '\n';
+    std::fputs(line.c_str(), stderr);
   }
 
   bool send(std::string_view text) {

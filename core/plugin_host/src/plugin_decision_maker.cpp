@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <exception>
+#include <sstream>
 
 #include <fullback/sdk/actions.h>
 
@@ -92,8 +93,11 @@ PluginDecisionMaker::~PluginDecisionMaker() {
 
 void PluginDecisionMaker::report(Slot s, const std::string& what, std::uint64_t count) {
   if (!log_ || !should_log(count)) return;
-  *log_ << "[plugin] player " << unum_ << " role '" << role_name_ << "' " << slot_name(s) << " slot: " << what
-        << " (" << count << " so far)\n";
+  // One write, so the lines of a team's players (one shared console) never interleave.
+  std::ostringstream line;
+  line << "[plugin] player " << unum_ << " role '" << role_name_ << "' " << slot_name(s) << " slot: " << what << " ("
+       << count << " so far)\n";
+  *log_ << line.str() << std::flush;
 }
 
 const WorldState& PluginDecisionMaker::world_for(SlotRuntime& s, const agent::DecisionInput& in) {

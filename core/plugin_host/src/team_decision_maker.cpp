@@ -1,8 +1,13 @@
 #include <fullback/plugin_host/team_decision_maker.h>
 
+#include <sstream>
+
 namespace fullback::host {
 
 namespace {
+// A team's players share one console: each line goes out in one write, so lines never interleave.
+void write_line(std::ostream& log, const std::ostringstream& line) { log << line.str() << std::flush; }
+
 PluginRegistry::Options registry_options(const TeamConfig& cfg) {
   PluginRegistry::Options o;
   o.search_dirs = cfg.plugin_paths;
@@ -31,7 +36,10 @@ void TeamDecisionMaker::select(int unum) {
   const RoleConfig& role = config_.role_of(unum);
   active_ = std::make_unique<PluginDecisionMaker>(registry_, role, unum, log_);
   checked_.clear();
-  if (log_) *log_ << "[plugin] player " << unum << " runs role '" << role.name << "' of " << config_.file.string() << "\n";
+  if (!log_) return;
+  std::ostringstream line;
+  line << "[plugin] player " << unum << " runs role '" << role.name << "' of " << config_.file.string() << "\n";
+  write_line(*log_, line);
 }
 
 void TeamDecisionMaker::decide(const agent::DecisionInput& in, CommandSet& out) {
@@ -42,7 +50,11 @@ void TeamDecisionMaker::decide(const agent::DecisionInput& in, CommandSet& out) 
       select(unum);
     } catch (const std::exception& e) {
       // Every role was built at start, so this is unexpected; keep playing with the fallbacks.
-      if (log_) *log_ << "[plugin] player " << unum << ": " << e.what() << "; using the built-in fallbacks\n";
+      if (log_) {
+        std::ostringstream line;
+        line << "[plugin] player " << unum << ": " << e.what() << "; using the built-in fallbacks\n";
+        write_line(*log_, line);
+      }
       active_ = std::make_unique<PluginDecisionMaker>(registry_, RoleConfig{}, unum, log_);
     }
   }
@@ -53,9 +65,11 @@ void TeamDecisionMaker::on_exit() {
   if (!active_ || !log_) return;
   for (Slot s : {Slot::Move, Slot::Kick, Slot::View}) {
     const SlotStats& st = active_->stats(s);
-    *log_ << "[plugin] player " << unum_ << " " << slot_name(s) << " slot: calls=" << st.calls << " exceptions=" << st.exceptions
-          << " overruns=" << st.overruns << " fallbacks=" << st.fallbacks << " fwm_missing=" << st.fwm_missing
-          << " max_ms=" << st.max_ms << "\n";
+    std::ostringstream line;
+    line << "[plugin] player " << unum_ << " " << slot_name(s) << " slot: calls=" << st.calls << " exceptions=" << st.exceptions
+         << " overruns=" << st.overruns << " fallbacks=" << st.fallbacks << " fwm_missing=" << st.fwm_missing
+         << " max_ms=" << st.max_ms << "\n";
+    write_line(*log_, line);
   }
 }
 
