@@ -1,0 +1,156 @@
+// Short synch-mode matches on fullback-sim with the real fullback-team / fullback-player
+// programs and plugins. A match passes when the sim's result, its game log and every player's
+// exit summary show a clean match: full time, 22 players, no disconnects, no missed cycles, no
+// parse failures, no server errors, no plugin exceptions, and a ball that was kicked and moved.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <set>
+#include <string_view>
+
+#include <fullback/plugin_host/team_config.h>
+
+#include "match_harness.h"
+
+namespace fullback::integration {
+namespace {
+
+namespace fs = std::filesystem;
+
+Programs programs() { return {FULLBACK_SIM, FULLBACK_TEAM, FULLBACK_PLAYER, FULLBACK_PLUGIN_DIR}; }
+
+fs::path team_file(const std::string& profile) { return fs::path(FULLBACK_TEAMS_DIR) / (profile + ".toml"); }
+
+/// A work folder per test, named after it, under the build tree.
+fs::path work_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string(info->test_suite_name()) + "." + info->name();
+  std::replace(name.begin(), name.end(), '/', '_');
+  return fs::path(FULLBACK_INTEGRATION_RUNS_DIR) / name;
+}
+
+/// True when some role of the team file decides on the fullstate world (the server must send it).
+bool wants_fullstate(const fs::path& file) {
+  const host::TeamConfig cfg = host::load_team_config(file);
+  for (const auto& [name, role] : cfg.roles)
+    for (const auto* slot : {&role.move, &role.kick, &role.view})
+      if (*slot && (*slot)->world == WorldSource::Fullstate) return true;
+  return false;
+}
+
+bool is_overrun_report(const std::string& line) { return line.find(" share; using the fallback") != std::string::npos; }
+
+/// One team's side of the checks: eleven summaries (numbers 1..11), all clean.
+void expect_clean_team(const ConsoleReport& c, const std::string& team, int cycles, bool plugins) {
+  SCOPED_TRACE("team " + team);
+  std::set<std::string> numbers;
+  for (const PlayerSummary& s : c.summaries) {
+    SCOPED_TRACE("player " + s.who);
+    EXPECT_EQ(s.team, team);
+    numbers.insert(s.who);
+    EXPECT_GE(s.cycles, cycles) << "a decision every cycle played";
+    EXPECT_EQ(s.missed, 0);
+    EXPECT_EQ(s.errors, 0) << "(error ...) replies from the server";
+    EXPECT_EQ(s.parse_failures, 0);
+  }
+  EXPECT_EQ(c.summaries.size(), 11u) << "one exit summary per player";
+  EXPECT_EQ(numbers.size(), 11u);
+  EXPECT_EQ(numbers.count("?"), 0u) << "a player that never connected";
+  long move_calls = 0, overruns = 0;
+  for (const SlotStats& s : c.slots) {
+    SCOPED_TRACE("player " + std::to_string(s.unum) + " " + s.slot + " slot");
+    EXPECT_EQ(s.exceptions, 0);
+    EXPECT_EQ(s.fwm_missing, 0) << "the slot asks for fullstate the server does not send";
+    if (s.slot == "move") move_calls += s.calls;
+    overruns += s.overruns;
+  }
+  if (plugins) {
+    EXPECT_EQ(c.slots.size(), 33u) << "move, kick and view statistics of every player";
+    EXPECT_GT(move_calls, 0);
+  }
+  // Overruns are wall-clock time on a shared machine (and 3x slower under ASan): told, not failed.
+  if (overruns > 0) std::printf("note: team %s: %ld plugin overruns (fallback decided)\n", team.c_str(), overruns);
+  for (const std::string& p : c.problems)
+    if (!is_overrun_report(p)) ADD_FAILURE() << p;
+}
+
+void expect_clean_match(const MatchRun& run, const MatchSpec& spec) {
+  ASSERT_TRUE(run.failure.empty()) << run.failure << "\n(logs in " << run.dir << ")";
+  SCOPED_TRACE("logs in " + run.dir.string());
+  const int cycles = 2 * spec.half_seconds * 10;
+  EXPECT_EQ(run.sim_exit, 0);
+  EXPECT_EQ(run.result.end_reason, "game_over");
+  EXPECT_EQ(run.result.cycles, cycles);
+  EXPECT_EQ(run.result.team_l, spec.left.name);
+  EXPECT_EQ(run.result.team_r, spec.right.name);
+  EXPECT_EQ(run.result.disconnects_during_game, 0);
+  EXPECT_EQ(run.result.disconnects, 22) << "every player says bye at time_over";
+  EXPECT_EQ(run.result.missed_cycles, 0);
+
+  EXPECT_TRUE(run.game_log.time_over);
+  EXPECT_EQ(run.game_log.shows, run.result.steps) << "one show per simulation step";
+  EXPECT_EQ(run.game_log.last_time, cycles);
+  EXPECT_EQ(run.game_log.left_players, 11);
+  EXPECT_EQ(run.game_log.right_players, 11);
+  EXPECT_GT(run.game_log.kicks, 0) << "nobody kicked";
+  EXPECT_GT(run.game_log.ball_max_dist, 1.0) << "the ball stayed on the centre mark";
+
+  EXPECT_EQ(run.left_exit, 0) << spec.left.name;
+  EXPECT_EQ(run.right_exit, 0) << spec.right.name;
+  expect_clean_team(run.left, spec.left.name, cycles, !spec.left.team_file.empty());
+  expect_clean_team(run.right, spec.right.name, cycles, !spec.right.team_file.empty());
+  std::printf("match %s %d - %d %s: %d cycles, %d steps, %d kicks, ball path %.0f m, %.1f s\n", spec.left.name.c_str(),
+              run.result.score_l, run.result.score_r, spec.right.name.c_str(), run.result.cycles, run.result.steps,
+              run.game_log.kicks, run.game_log.ball_path, run.wall_seconds);
+}
+
+TEST(ShortMatch, DefaultAgainstStarter) {
+  MatchSpec spec{{"Default", team_file("default")}, {"Starter", team_file("starter")}, 10, {}, work_dir()};
+  const MatchRun run = play_match(programs(), spec);
+  expect_clean_match(run, spec);
+}
+
+TEST(ShortMatch, BuiltinAgainstStarter) {
+  MatchSpec spec{{"Builtin", {}}, {"Starter", team_file("starter")}, 10, {}, work_dir()};
+  const MatchRun run = play_match(programs(), spec);
+  expect_clean_match(run, spec);
+}
+
+/// Every team file shipped in config/teams plays two halves of 50 cycles against the built-in
+/// team, with fullstate sent to it when one of its roles asks for it.
+class TeamProfile : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TeamProfile, PlaysTwoShortHalvesCleanly) {
+  const fs::path file = team_file(GetParam());
+  ASSERT_TRUE(fs::exists(file)) << file;
+  MatchSpec spec{{"Profile", file}, {"Builtin", {}}, 5, {}, work_dir()};
+  if (wants_fullstate(file)) spec.server_args.push_back("server::fullstate_l=true");
+  const MatchRun run = play_match(programs(), spec);
+  expect_clean_match(run, spec);
+}
+
+/// The team files of config/teams, listed by CMake ("a,b,c"), which re-runs when one is added.
+std::vector<std::string> shipped_profiles() {
+  std::vector<std::string> names;
+  std::string_view all = FULLBACK_SHIPPED_TEAMS;
+  while (!all.empty()) {
+    const std::size_t comma = all.find(',');
+    names.emplace_back(all.substr(0, comma));
+    all = comma == std::string_view::npos ? std::string_view{} : all.substr(comma + 1);
+  }
+  return names;
+}
+
+std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string n = info.param;
+  for (char& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, TeamProfile, ::testing::ValuesIn(shipped_profiles()), test_name);
+
+}  // namespace
+}  // namespace fullback::integration
