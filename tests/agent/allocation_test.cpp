@@ -1,45 +1,21 @@
 // Once warm, a cycle of the player loop (receive, decode, world update, decide, legalize,
-// encode, send) allocates nothing. Counted per thread with a replaced operator new; the
-// decision maker reads the count of the player's own thread at every cycle.
+// encode, send) allocates nothing. Counted per thread by the counting operator new of
+// fullback_test_counting_new; the decision maker reads the count of the player's own thread at
+// every cycle.
 #include <fullback/agent/builtin_behaviour.h>
 #include <fullback/agent/player_session.h>
+#include <fullback/test/counting_new.h>
 
 #include <poll.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <fstream>
 #include <future>
-#include <new>
 #include <string>
 #include <vector>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/udp.hpp>
 #include <gtest/gtest.h>
-
-namespace {
-thread_local long tl_allocations = 0;
-}  // namespace
-
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t n) {
-  ++tl_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++tl_allocations;
-  return std::malloc(n ? n : 1);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -52,7 +28,7 @@ using namespace fullback::agent;
 class CountingBehaviour final : public DecisionMaker {
  public:
   void decide(const DecisionInput& in, CommandSet& out) override {
-    counts.push_back(tl_allocations);  // reserved up front: no allocation here
+    counts.push_back(fullback::test::thread_new_calls());  // reserved up front: no allocation here
     inner_.decide(in, out);
   }
   std::vector<long> counts;

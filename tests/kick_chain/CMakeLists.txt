@@ -7,5 +7,5 @@ fullback_add_plugin_test(kick_chain_test
 target_compile_definitions(kick_chain_test PRIVATE
   FULLBACK_KICK_CHAIN_TOML="${PROJECT_SOURCE_DIR}/config/kick_chain/chain.toml")
 
-# Its own binary: it replaces the global operator new to count allocations.
-fullback_add_plugin_test(kick_chain_alloc_test SOURCES chain_alloc_test.cpp PLUGINS kick/chain)
+# Its own binary: it links the counting global operator new (tests/common).
+fullback_add_plugin_test(kick_chain_alloc_test SOURCES chain_alloc_test.cpp PLUGINS kick/chain LINK fullback_test_counting_new)

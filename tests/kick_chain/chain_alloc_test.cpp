@@ -1,31 +1,12 @@
-// Zero allocations per decision once warm: a counting global operator new around decide().
+// Zero allocations per decision once warm: a counting global operator new
+// (fullback_test_counting_new) around decide().
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <random>
 
+#include <fullback/test/counting_new.h>
+
 #include "chain_test_util.h"
-
-namespace {
-std::atomic<long> g_allocs{0};  // test-only instrumentation
-}
-
-// GCC 12 pairs the inlined sized delete with gtest's allocation and warns; both sides are ours.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t n) {
-  g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -53,9 +34,9 @@ TEST(ChainAllocations, WarmDecisionsAllocateNothing) {
       const WorldView view = s.view();
       CommandSet cmds;
       Actions act(cmds, view);
-      const long before = g_allocs.load();
+      const long before = fullback::test::new_calls();
       const KickDecision d = kick->decide(view, act);
-      const long after = g_allocs.load();
+      const long after = fullback::test::new_calls();
       if (round == 1) {
         EXPECT_EQ(after - before, 0) << d.label();
         ++decided;

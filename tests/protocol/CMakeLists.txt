@@ -10,8 +10,8 @@ target_link_libraries(protocol_test PRIVATE fullback_protocol fullback_warnings 
 target_compile_definitions(protocol_test PRIVATE FULLBACK_TEST_DATA_DIR="${FULLBACK_TEST_DATA_DIR}")
 gtest_discover_tests(protocol_test)
 
-# Separate binary: it replaces the global operator new to count allocations.
+# Separate binary: it links the counting global operator new (tests/common).
 add_executable(protocol_alloc_test alloc_test.cpp)
-target_link_libraries(protocol_alloc_test PRIVATE fullback_protocol fullback_warnings GTest::gtest)
+target_link_libraries(protocol_alloc_test PRIVATE fullback_protocol fullback_test_counting_new fullback_warnings GTest::gtest)
 target_compile_definitions(protocol_alloc_test PRIVATE FULLBACK_TEST_DATA_DIR="${FULLBACK_TEST_DATA_DIR}")
 gtest_discover_tests(protocol_alloc_test)

@@ -1,43 +1,17 @@
-// Decoding and encoding allocate nothing once warm: this binary replaces the global
-// operator new/delete with counting versions and asserts the count stays at zero around
+// Decoding and encoding allocate nothing once warm: this binary links the counting global
+// operator new/delete (fullback_test_counting_new) and asserts the count stays at zero around
 // decode and encode loops over recorded messages.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <fstream>
-#include <new>
 #include <string>
 #include <vector>
 
 #include <fullback/protocol/decoder.h>
 #include <fullback/protocol/encoder.h>
+#include <fullback/test/counting_new.h>
 
 #include "transcript.h"
-
-namespace {
-std::atomic<long> g_allocations{0};  // test instrumentation only
-}
-
-// GCC cannot see that these new/delete replacements pair malloc with free consistently.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(n ? n : 1);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace fullback::protocol {
 namespace {
@@ -67,17 +41,17 @@ TEST(Allocations, DecodeAllocatesNothingOnceWarm) {
   Decoder d;
   for (const std::string& m : msgs) d.decode(m);  // warm-up
   long decoded = 0;
-  const long before = g_allocations.load();
+  const long before = fullback::test::new_calls();
   for (int round = 0; round < 3; ++round)
     for (const std::string& m : msgs) decoded += d.decode(m) != MessageType::Malformed;
-  const long allocations = g_allocations.load() - before;
+  const long allocations = fullback::test::new_calls() - before;
   EXPECT_EQ(allocations, 0) << "allocations while decoding " << decoded << " messages";
   EXPECT_GT(decoded, 4000);
   // Sanity check of the instrumentation itself.
-  const long probe = g_allocations.load();
+  const long probe = fullback::test::new_calls();
   auto* p = new std::string(100, 'x');
   delete p;
-  EXPECT_GT(g_allocations.load(), probe);
+  EXPECT_GT(fullback::test::new_calls(), probe);
 }
 
 TEST(Allocations, EncodeAllocatesNothing) {
@@ -88,7 +62,7 @@ TEST(Allocations, EncodeAllocatesNothing) {
   c.attention = AttentionTo{true, 5};
   c.say = Say{FixedText<128>("R-e7ytG>Pf")};
   std::array<char, 512> buf{};
-  const long before = g_allocations.load();
+  const long before = fullback::test::new_calls();
   std::size_t bytes = 0;
   for (int i = 0; i < 1000; ++i) {
     c.body = Turn{(i % 900) * 0.4 - 180};
@@ -96,7 +70,7 @@ TEST(Allocations, EncodeAllocatesNothing) {
     ASSERT_TRUE(r.ok);
     bytes += r.size;
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(fullback::test::new_calls() - before, 0);
   EXPECT_GT(bytes, 0u);
 }
 

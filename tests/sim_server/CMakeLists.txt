@@ -13,9 +13,9 @@ target_compile_definitions(sim_server_test PRIVATE
   FULLBACK_SIM_SERVER_DATA_DIR="${FULLBACK_TEST_DATA_DIR}/sim_server")
 gtest_discover_tests(sim_server_test DISCOVERY_TIMEOUT 30)
 
-# Replaces the global operator new, so it is its own executable.
+# Links the counting global operator new (tests/common), so it is its own executable.
 add_executable(sim_server_alloc_test alloc_test.cpp)
-target_link_libraries(sim_server_alloc_test PRIVATE fullback_sim_server fullback_warnings GTest::gtest_main)
+target_link_libraries(sim_server_alloc_test PRIVATE fullback_sim_server fullback_test_counting_new fullback_warnings GTest::gtest_main)
 if(NOT FULLBACK_SANITIZE)
   gtest_discover_tests(sim_server_alloc_test DISCOVERY_TIMEOUT 30)
 endif()

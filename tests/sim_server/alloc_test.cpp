@@ -1,30 +1,11 @@
 // Hot paths allocate nothing once warm: the command parser and the sensor writers.
-// Own executable: it replaces the global operator new to count allocations.
+// Own executable: it links the counting global operator new (fullback_test_counting_new).
 #include <gtest/gtest.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include <fullback/sim/server/command_parser.h>
 #include <fullback/sim/server/coach_view.h>
 #include <fullback/sim/server/sensors.h>
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-// GCC 12 pairs the inlined sized delete with gtest's allocation and warns; both sides are ours.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include <fullback/test/counting_new.h>
 
 namespace fullback::sim::server {
 namespace {
@@ -65,12 +46,12 @@ TEST(Allocations, ParserAndSensorsAllocateNothingWhenWarm) {
     parse_player_datagram(datagram, CommandParserOptions{}, parsed);
   };
   run();  // warm up: the buffer grows to the largest message
-  const long before = g_allocations.load();
+  const long before = fullback::test::new_calls();
   for (int k = 0; k < 10; ++k) run();
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(fullback::test::new_calls() - before, 0);
   // The counter does count: a fresh buffer allocates.
   TextBuffer fresh;
-  EXPECT_GT(g_allocations.load() - before, 0);
+  EXPECT_GT(fullback::test::new_calls() - before, 0);
   EXPECT_EQ(parsed.count, 5u);
 }
 

@@ -12,7 +12,7 @@ target_compile_definitions(skills_test PRIVATE FULLBACK_SKILLS_DATA="${FULLBACK_
 target_link_libraries(skills_test PRIVATE fullback_sdk fullback_warnings GTest::gtest_main)
 gtest_discover_tests(skills_test)
 
-# Separate binary: it replaces the global operator new to count allocations.
+# Separate binary: it links the counting global operator new (tests/common).
 add_executable(skills_alloc_test alloc_test.cpp)
-target_link_libraries(skills_alloc_test PRIVATE fullback_sdk fullback_warnings GTest::gtest_main)
+target_link_libraries(skills_alloc_test PRIVATE fullback_sdk fullback_test_counting_new fullback_warnings GTest::gtest_main)
 gtest_discover_tests(skills_alloc_test)

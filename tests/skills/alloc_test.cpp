@@ -1,39 +1,13 @@
-// Skills allocate nothing per call: this binary counts global operator new calls and runs every
-// skill around a scene with opponents.
-#include <atomic>
-#include <cstdlib>
+// Skills allocate nothing per call: this binary counts global operator new calls
+// (fullback_test_counting_new) and runs every skill around a scene with opponents.
 #include <memory>
-#include <new>
 
 #include <fullback/sdk/skills/skills.h>
+#include <fullback/test/counting_new.h>
 
 #include <gtest/gtest.h>
 
 #include "scene.h"
-
-namespace {
-std::atomic<long> g_news{0};  // test instrumentation only
-}
-
-// GCC 12 pairs the inlined sized delete with gtest's allocation and warns; both sides are ours.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t n) {
-  g_news.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  g_news.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(n ? n : 1);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace fullback::skills {
 namespace {
@@ -47,7 +21,7 @@ TEST(SkillsAllocations, NoneOnAnyCall) {
   s.teammate({8.0, -4.0}, 90.0);
   s.ws.self.goalie = true;
   auto table = std::make_unique<InterceptTable>();
-  const long before = g_news.load();
+  const long before = fullback::test::new_calls();
   for (int i = 0; i < 3; ++i) {
     CommandSet cmd;
     turn_to_point(s.ws, Vec2{10, 10}, cmd);
@@ -65,7 +39,7 @@ TEST(SkillsAllocations, NoneOnAnyCall) {
     table->update(s.ws);
     s.ball({0.6, 0.2}, {0.3, -0.2});
   }
-  EXPECT_EQ(g_news.load() - before, 0);
+  EXPECT_EQ(fullback::test::new_calls() - before, 0);
   EXPECT_GE(table->self_steps(), 0);
 }
 

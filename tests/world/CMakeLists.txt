@@ -11,9 +11,9 @@ target_link_libraries(world_test PRIVATE fullback_world fullback_wm_replay fullb
 target_compile_definitions(world_test PRIVATE FULLBACK_WORLD_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/world")
 gtest_discover_tests(world_test)
 
-# Separate binary: it replaces the global operator new to count allocations.
+# Separate binary: it links the counting global operator new (tests/common).
 add_executable(world_alloc_test alloc_test.cpp)
-target_link_libraries(world_alloc_test PRIVATE fullback_world fullback_wm_replay fullback_warnings GTest::gtest)
+target_link_libraries(world_alloc_test PRIVATE fullback_world fullback_wm_replay fullback_test_counting_new fullback_warnings GTest::gtest)
 target_compile_definitions(world_alloc_test PRIVATE FULLBACK_WORLD_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/world")
 gtest_discover_tests(world_alloc_test)
 

@@ -1,33 +1,11 @@
 // Once warm, a world-model cycle (sense_body + see + hear + prepare_decision) allocates
-// nothing: the global operator new is replaced here to count allocations.
+// nothing: the binary links the counting global operator new (fullback_test_counting_new).
 #include <gtest/gtest.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include <fullback/wm_accuracy/transcript.h>
 #include <fullback/world/fullstate_world_model.h>
+#include <fullback/test/counting_new.h>
 #include <fullback/world/world_model.h>
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-// GCC 12 pairs the inlined sized delete with gtest's allocation and warns; both sides are ours.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace fullback {
 namespace {
@@ -43,7 +21,7 @@ TEST(WorldAllocations, NoneOnceWarm) {
   long during = 0;
   for (std::size_t i = 0; i < t->cycles.size(); ++i) {
     const auto& c = t->cycles[i];
-    const long before = g_allocations.load();
+    const long before = fullback::test::new_calls();
     for (const auto& m : c.type_changes) wm.update_change_player_type(m);
     wm.update_sense_body(c.sense_body, c.last_sent);
     if (c.has_see) wm.update_see(c.see);
@@ -54,7 +32,7 @@ TEST(WorldAllocations, NoneOnceWarm) {
     }
     wm.prepare_decision();
     fwm.prepare_decision();
-    if (i >= 20) during += g_allocations.load() - before;
+    if (i >= 20) during += fullback::test::new_calls() - before;
   }
   EXPECT_EQ(during, 0);
   EXPECT_TRUE(wm.state().valid);
