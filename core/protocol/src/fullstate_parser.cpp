@@ -2,6 +2,7 @@
 // in the v18/19 layout (protocol.md §6.4); items are matched by name, so the older layouts
 // with fewer items decode as well.
 #include "parsers.h"
+#include "player_entry.h"
 
 namespace fullback::protocol::detail {
 
@@ -26,17 +27,8 @@ bool parse_player(SexpTokenizer& c, FullstatePlayer& p, ParseError& e) {
   if (!c.close()) {
     if (!c.integer(p.type_id) || !c.close()) return fail(c, e, "bad player type");
   }
-  double v[8];
-  int n = 0;
-  while (n < 8 && c.number(v[n])) ++n;
-  if (n != 6 && n != 8) return fail(c, e, "bad player fields");
-  p.x = v[0]; p.y = v[1]; p.vx = v[2]; p.vy = v[3]; p.body = v[4]; p.neck = v[5];
-  p.pointing = n == 8;
-  p.arm_dist = n == 8 ? v[6] : 0;
-  p.arm_dir_rad = n == 8 ? v[7] : 0;
+  if (!parse_player_numbers(c, p, std::array{&p.arm_dist, &p.arm_dir_rad}, e)) return false;
   p.focus_dist = p.focus_dir = 0;
-  p.tackling = p.kicking = p.charged = false;
-  p.card = Card::None;
   while (!c.close()) {
     if (c.open()) {
       std::string_view name;
@@ -54,16 +46,7 @@ bool parse_player(SexpTokenizer& c, FullstatePlayer& p, ParseError& e) {
       if (!ok || !c.close()) return fail(c, e, "bad player value");
       continue;
     }
-    std::string_view flag;
-    if (!c.atom(flag) || flag.size() != 1) return fail(c, e, "bad player flag");
-    switch (flag[0]) {
-      case 't': p.tackling = true; break;
-      case 'k': p.kicking = true; break;
-      case 'f': p.charged = true; break;
-      case 'y': p.card = Card::Yellow; break;
-      case 'r': p.card = Card::Red; break;
-      default: return fail(c, e, "bad player flag");
-    }
+    if (!parse_player_flag(c, p, e)) return false;
   }
   return true;
 }
@@ -79,9 +62,7 @@ bool parse_fullstate(SexpTokenizer& c, FullstateMessage& m, PlayMode& last_mode,
       std::string_view kind;
       if (!c.atom(kind)) return fail(c, e, "bad object name");
       if (is(kind, "b")) {
-        if (!c.close() || !c.number(m.ball_x) || !c.number(m.ball_y) || !c.number(m.ball_vx) ||
-            !c.number(m.ball_vy) || !c.close())
-          return fail(c, e, "bad ball");
+        if (!parse_ball_object(c, m, e)) return false;
       } else if (is(kind, "p")) {
         if (m.player_count == static_cast<int>(m.players.size())) return fail(c, e, "too many players");
         if (!parse_player(c, m.players[static_cast<std::size_t>(m.player_count)], e)) return false;
