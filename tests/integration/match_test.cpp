@@ -89,6 +89,10 @@ void expect_clean_match(const MatchRun& run, const MatchSpec& spec) {
   EXPECT_EQ(run.result.disconnects, 22) << "every player says bye at time_over";
   EXPECT_EQ(run.result.missed_cycles, 0);
 
+  int connected = 0;
+  for (std::size_t at = 0; (at = run.sim_console.find(") connected.", at)) != std::string::npos; ++at) ++connected;
+  EXPECT_EQ(connected, 22) << "players that connected, by the sim's console";
+
   EXPECT_TRUE(run.game_log.time_over);
   EXPECT_EQ(run.game_log.shows, run.result.steps) << "one show per simulation step";
   EXPECT_EQ(run.game_log.last_time, cycles);
