@@ -38,21 +38,21 @@ TEST(FormationMove, FastestTeammateIntercepts) {
 }
 
 TEST(FormationMove, NonFastestGoesHome) {
-  // Same ball, but teammate 8 stands at it: number 7 heads for its formation home instead.
-  const auto s = Scenario{}.self(7, {0, 0}, 0.0).ball({5, 0}, {-0.2, 0}).teammate(8, {4.6, 0}).opponent(9, {25, 0});
+  // Teammate 8 stands at the ball: number 7 heads for its formation home (behind it) instead.
+  const auto s = Scenario{}.self(7, {10, 0}, 0.0).ball({15, 0}, {-0.2, 0}).teammate(8, {14.6, 0}).opponent(9, {35, 0});
   const auto d = testkit::run_decision(plugin(), params(), s);
   const auto set = formation::FormationSet::load_file(kFile);
-  const Vec2 home = set.of(formation::Situation::PlayOn).position(7, {4.6, 0});
-  ASSERT_LT(home.x, -10.0);  // behind: it must turn round, not run at the ball
+  const Vec2 home = set.of(formation::Situation::PlayOn).position(7, {14.6, 0});
+  ASSERT_LT(home.x, 10.0 - 3.0);  // behind: it must turn round, not run at the ball
   const auto* turn = std::get_if<Turn>(&d.commands.body);
   ASSERT_NE(turn, nullptr);
   EXPECT_GT(std::fabs(turn->moment), 90.0);
   // Already facing home: dashes towards it.
-  const auto s2 = Scenario{}.self(7, {0, 0}, 180.0).ball({5, 0}, {-0.2, 0}).teammate(8, {4.6, 0}).opponent(9, {25, 0});
+  const auto s2 = Scenario{}.self(7, {10, 0}, 180.0).ball({15, 0}, {-0.2, 0}).teammate(8, {14.6, 0}).opponent(9, {35, 0});
   const auto d2 = testkit::run_decision(plugin(), params(), s2);
   const auto* dash = std::get_if<Dash>(&d2.commands.body);
   ASSERT_NE(dash, nullptr);
-  EXPECT_LT(angle_diff_deg(dash_heading(s2, *dash), (home - Vec2{0, 0}).dir_deg()), 20.0);
+  EXPECT_LT(angle_diff_deg(dash_heading(s2, *dash), (home - Vec2{10, 0}).dir_deg()), 20.0);
 }
 
 TEST(FormationMove, NearestDefenderBlocksADribblerHeadingToGoal) {
@@ -146,6 +146,45 @@ TEST(FormationMove, LowStaminaLowersDashPower) {
   EXPECT_DOUBLE_EQ(formation::positioning_dash_power(100, 40, 3000, 4000, true), 100.0);  // urgent: full power
 }
 
+TEST(FormationMove, SavesTheStaminaCapacityForTheRestOfTheHalf) {
+  // The same run home as above, late in the first half with little capacity left: slower.
+  auto s = Scenario{}.self(7, {-40, 0}, 0.0).ball({30, 0}).teammate(9, {29.5, 0}).opponent(4, {35, 2}).time(2500);
+  s.self_info().stamina_capacity = 10000;  // 500 cycles left: enough for 10000 / (45 * 500) = 44% of full recovery
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  const auto* dash = std::get_if<Dash>(&d.commands.body);
+  ASSERT_NE(dash, nullptr);
+  EXPECT_LT(dash->power, 50.0);
+  EXPECT_GE(dash->power, 25.0 - 1e-9) << "never below min_capacity_power";
+  const auto d_full = testkit::run_decision(plugin(), params("capacity_saving = false"), s);
+  const auto* full = std::get_if<Dash>(&d_full.commands.body);
+  ASSERT_NE(full, nullptr);
+  EXPECT_GT(full->power, 90.0);
+  // Just after half time the capacity is full again: full power.
+  s.time(3001);
+  s.self_info().stamina_capacity = 130600;
+  const auto d_second = testkit::run_decision(plugin(), params(), s);
+  const auto* second = std::get_if<Dash>(&d_second.commands.body);
+  ASSERT_NE(second, nullptr);
+  EXPECT_GT(second->power, 90.0);
+  EXPECT_EQ(formation::cycles_left_in_half(2500, 300, 100, 2), 500);
+  EXPECT_EQ(formation::cycles_left_in_half(6500, 300, 100, 2), 0);  // extra time: no budget
+  EXPECT_DOUBLE_EQ(formation::capacity_share(1e6, 45, 100), 1.0);
+}
+
+TEST(FormationMove, FarFromTheBallSmallHomeShiftsAreIgnored) {
+  // Number 2, 2.5 m from its home with the ball 50 m away: stays (turns to the ball); with the
+  // ball near, the same gap is closed.
+  const auto set = formation::FormationSet::load_file(kFile);
+  const Vec2 ball_far{40, 20};
+  const Vec2 home = set.of(formation::Situation::PlayOn).position(2, ball_far);
+  const Vec2 self = home + Vec2{-2.5, 0};
+  const auto far = Scenario{}.self(2, self, 0.0).ball(ball_far).teammate(9, {39.5, 20}).opponent(4, {45, 22});
+  EXPECT_FALSE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params(), far).commands.body));
+  EXPECT_TRUE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params("tolerance_rate = 0"), far).commands.body));
+  EXPECT_DOUBLE_EQ(formation::home_tolerance(1.0, 0.07, 3.5, 5.0), 1.0);
+  EXPECT_DOUBLE_EQ(formation::home_tolerance(1.0, 0.07, 3.5, 100.0), 3.5);
+}
+
 TEST(FormationMove, MovesToKickOffPositionInOwnHalf) {
   const auto s = Scenario{}.self(10, {20, 5}).ball({0, 0}).play_mode(PlayMode::BeforeKickOff);
   const auto d = testkit::run_decision(plugin(), params(), s);
@@ -164,6 +203,73 @@ TEST(FormationMove, KeepsDistanceAtTheirSetPlay) {
   if (const auto* dash = std::get_if<Dash>(&d.commands.body)) {
     EXPECT_GT(angle_diff_deg(dash_heading(s, *dash), -90.0), 45.0);
   }
+}
+
+// After our restart kick the taker may not touch the ball again (after a dash) before another
+// player has (free_kick_fault): the taker leaves the slow ball, the next teammate goes for it.
+TEST(FormationMove, RestartTakerLeavesItsOwnKickToATeammate) {
+  const testkit::TestContext ctx;
+  auto taker = testkit::create_plugin(plugin(), params(), ctx);
+  auto mate = testkit::create_plugin(plugin(), params(), ctx);
+  // Our free kick at (0, 0): 7 stands at the ball, 8 is 6 m away; the opponents keep their distance.
+  const auto fk7 = Scenario{}.self(7, {-0.8, 0}, 0.0).ball({0, 0}).teammate(8, {6, -2}).opponent(9, {12, 0})
+                       .play_mode(PlayMode::FreeKick_l);
+  const auto fk8 = Scenario{}.self(8, {6, -2}, 180.0).ball({0, 0}).teammate(7, {-0.8, 0}).opponent(9, {12, 0})
+                       .play_mode(PlayMode::FreeKick_l);
+  testkit::decide_once(*taker, fk7);
+  testkit::decide_once(*mate, fk8);
+  // 7 kicked a weak ball: play on, the ball 1.5 m ahead of 7 rolling on; 7 is still the fastest to it.
+  const auto po7 = Scenario{}.self(7, {-0.8, 0}, 0.0).ball({0.7, 0}, {0.3, 0}).teammate(8, {6, -2}).opponent(9, {12, 0}).time(3);
+  const auto d7 = testkit::decide_once(*taker, po7);
+  const auto* dash7 = std::get_if<Dash>(&d7.commands.body);
+  EXPECT_FALSE(dash7 && dash7->power > 0 && angle_diff_deg(dash_heading(po7, *dash7), 0.0) < 30.0)
+      << "the taker runs at its own restart kick";
+  // Without the restart (a fresh player in the same play on), 7 intercepts: the memory made the difference.
+  const auto fresh = testkit::run_decision(plugin(), params(), po7);
+  const auto* dash_fresh = std::get_if<Dash>(&fresh.commands.body);
+  ASSERT_NE(dash_fresh, nullptr);
+  EXPECT_LT(angle_diff_deg(dash_heading(po7, *dash_fresh), 0.0), 30.0);
+  // 8 knows 7 took it, and goes for the ball itself (facing it: a dash towards it).
+  const auto po8 = Scenario{}.self(8, {6, -2}, (Vec2{1.5, 0} - Vec2{6, -2}).dir_deg()).ball({0.7, 0}, {0.3, 0})
+                       .teammate(7, {-0.8, 0}).opponent(9, {12, 0}).time(3);
+  const auto d8 = testkit::decide_once(*mate, po8);
+  const auto* dash8 = std::get_if<Dash>(&d8.commands.body);
+  ASSERT_NE(dash8, nullptr) << "the teammate of the taker intercepts";
+  EXPECT_LT(angle_diff_deg(dash_heading(po8, *dash8), (Vec2{1.5, 0} - Vec2{6, -2}).dir_deg()), 30.0);
+  // Once an opponent has been at the ball, 7 may play it again.
+  const auto touched = Scenario{}.self(7, {-0.8, 0}, 0.0).ball({1.0, 0}, {0.3, 0}).teammate(8, {6, -2})
+                           .opponent(9, {1.9, 0.4}).time(4);
+  const auto d7b = testkit::decide_once(*taker, touched);
+  const auto* dash7b = std::get_if<Dash>(&d7b.commands.body);
+  ASSERT_NE(dash7b, nullptr);
+  EXPECT_LT(angle_diff_deg(dash_heading(touched, *dash7b), 0.0), 30.0);
+}
+
+TEST(FormationMove, MarksTheFreeThreatNearItsHome) {
+  // Their ball: 9 has it at (-15, 0) and midfielder 6 blocks it. Opponent 10 waits free at
+  // (-30, 8), near the home of back 4: 4 marks it, goal side and leaning towards the ball.
+  const auto set = formation::FormationSet::load_file(kFile);
+  const Vec2 home = set.of(formation::Situation::PlayOn).position(4, {-15, 0});
+  const Vec2 opp{-30, 8}, ball{-15, 0};
+  const Vec2 mark = opp + ((Vec2{-52.5, 0} - opp).normalized() + (ball - opp).normalized() * 0.5).normalized() * 1.5;
+  ASSERT_LT(home.dist(opp), 10.0);
+  ASSERT_GT(home.dist(mark), 3.0);
+  const auto s = Scenario{}.self(4, home, (mark - home).dir_deg()).ball(ball).opponent(9, {-14.6, 0}).opponent(10, opp)
+                     .teammate(6, {-12, -3}).teammate(3, {-25, -6});
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  const auto* dash = std::get_if<Dash>(&d.commands.body);
+  ASSERT_NE(dash, nullptr) << "runs to the mark point";
+  EXPECT_LT(angle_diff_deg(dash_heading(s, *dash), (mark - home).dir_deg()), 20.0);
+  // mark = false: it stays at its home (arrived: only turns).
+  EXPECT_FALSE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params("mark = false"), s).commands.body));
+  // A teammate already next to 10 marks it; 4 keeps its home.
+  auto s2 = s;
+  s2.teammate(5, {-31, 7});
+  EXPECT_FALSE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params(), s2).commands.body));
+  // Our ball (teammate 6 on it): no marking.
+  const auto ours = Scenario{}.self(4, home, (mark - home).dir_deg()).ball(ball).teammate(6, {-15.4, 0}).opponent(10, opp)
+                        .opponent(9, {-10, 0}).teammate(3, {-25, -6});
+  EXPECT_FALSE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params(), ours).commands.body));
 }
 
 void expect_param_error(const std::string& toml, const std::string& part) {
