@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include <fullback/agent/run_summary.h>
@@ -101,7 +102,10 @@ int run(const coach::CoachOptions& opt) {
       std::size_t n = 0;
       const auto st = client.receive(rx, n, left);
       if (st == UdpClient::Recv::Stopped) return finish(agent::kExitOk);
-      if (st == UdpClient::Recv::Error) return finish(agent::kExitSocket);
+      if (st == UdpClient::Recv::Error) {  // e.g. refused: no server (yet) on that port
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        break;
+      }
       if (st == UdpClient::Recv::Timeout) break;
       const auto type = decoder.decode({rx.data(), n});
       if (type == MessageType::Init && decoder.init().ok_form) {

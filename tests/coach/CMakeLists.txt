@@ -12,6 +12,11 @@ target_link_libraries(coach_test PRIVATE fullback_coach fullback_warnings GTest:
 target_compile_definitions(coach_test PRIVATE FULLBACK_COACH_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/coach")
 gtest_discover_tests(coach_test DISCOVERY_TIMEOUT 30)
 
+# The player's world model and (change_player_type ...).
+add_executable(coach_world_test world_type_test.cpp)
+target_link_libraries(coach_world_test PRIVATE fullback_world fullback_protocol fullback_warnings GTest::gtest_main)
+gtest_discover_tests(coach_world_test DISCOVERY_TIMEOUT 30)
+
 # Runs the fullback-coach binary against the simulator's server in this process.
 if(TARGET fullback-coach AND TARGET fullback_sim_server)
   add_executable(coach_loopback_test coach_loopback_test.cpp)

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <tuple>
 #include <thread>
 
 #include <fullback/coach/coach_settings.h>
@@ -206,6 +207,46 @@ TEST(CoachLoopback, SimAcceptsTheCoachsChangesAndThePlayerTakesItsNewType) {
   EXPECT_NE(out.find("refused (no_such_player)"), std::string::npos) << out;  // players 3..11 never came
   EXPECT_NE(out.find("2 type change(s) accepted"), std::string::npos) << out;
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  fs::remove_all(dir);
+}
+
+// Runs fullback-coach with `args`, returns its exit status and stderr.
+std::pair<int, std::string> run_coach(const std::vector<std::string>& args) {
+  const fs::path err = fs::temp_directory_path() / ("fullback-coach-err-" + std::to_string(::getpid()));
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen(err.c_str(), "w", stderr);
+    std::vector<char*> argv{const_cast<char*>(FULLBACK_COACH_BIN)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(FULLBACK_COACH_BIN, argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  fs::remove(err);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+TEST(CoachBinary, BrokenTeamFileOrOptionsGiveAClearErrorAndExitCode) {
+  const fs::path dir = fs::temp_directory_path() / ("fullback-coach-bad-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.toml") << "[team]\nname = \"X\"\n[roles]\nk = { goalie = true }\n[coach]\nwants = 3\n";
+  auto [code, err] = run_coach({"--team-config", (dir / "bad.toml").string()});
+  EXPECT_EQ(code, 6);  // kExitBadConfig
+  EXPECT_NE(err.find((dir / "bad.toml").string() + ":"), std::string::npos) << err;
+  std::tie(code, err) = run_coach({"--team-config", (dir / "missing.toml").string()});
+  EXPECT_EQ(code, 6);
+  EXPECT_NE(err.find("file not found"), std::string::npos) << err;
+  std::tie(code, err) = run_coach({"--port", "zero"});
+  EXPECT_EQ(code, 1);  // kExitUsage
+  EXPECT_NE(err.find("--port must be 1..65535"), std::string::npos) << err;
+  // Nobody on the port: it gives up after --init-wait instead of hanging.
+  std::tie(code, err) = run_coach({"--port", "1", "--init-wait", "0.5"});
+  EXPECT_EQ(code, 3);  // kExitNoInitReply
   fs::remove_all(dir);
 }
 
