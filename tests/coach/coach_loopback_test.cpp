@@ -17,6 +17,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <tuple>
 #include <thread>
 
 #include <fullback/coach/coach_settings.h>
@@ -207,6 +208,91 @@ TEST(CoachLoopback, SimAcceptsTheCoachsChangesAndThePlayerTakesItsNewType) {
   EXPECT_NE(out.find("2 type change(s) accepted"), std::string::npos) << out;
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
   fs::remove_all(dir);
+}
+
+// Runs fullback-coach with `args`, returns its exit status and stderr.
+std::pair<int, std::string> run_coach(const std::vector<std::string>& args) {
+  const fs::path err = fs::temp_directory_path() / ("fullback-coach-err-" + std::to_string(::getpid()));
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen(err.c_str(), "w", stderr);
+    std::vector<char*> argv{const_cast<char*>(FULLBACK_COACH_BIN)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(FULLBACK_COACH_BIN, argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  fs::remove(err);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+TEST(CoachBinary, BrokenTeamFileOrOptionsGiveAClearErrorAndExitCode) {
+  const fs::path dir = fs::temp_directory_path() / ("fullback-coach-bad-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.toml") << "[team]\nname = \"X\"\n[roles]\nk = { goalie = true }\n[coach]\nwants = 3\n";
+  auto [code, err] = run_coach({"--team-config", (dir / "bad.toml").string()});
+  EXPECT_EQ(code, 6);  // kExitBadConfig
+  EXPECT_NE(err.find((dir / "bad.toml").string() + ":"), std::string::npos) << err;
+  std::tie(code, err) = run_coach({"--team-config", (dir / "missing.toml").string()});
+  EXPECT_EQ(code, 6);
+  EXPECT_NE(err.find("file not found"), std::string::npos) << err;
+  std::tie(code, err) = run_coach({"--port", "zero"});
+  EXPECT_EQ(code, 1);  // kExitUsage
+  EXPECT_NE(err.find("--port must be 1..65535"), std::string::npos) << err;
+  // Nobody on the port: it gives up after --init-wait instead of hanging.
+  std::tie(code, err) = run_coach({"--port", "1", "--init-wait", "0.5"});
+  EXPECT_EQ(code, 3);  // kExitNoInitReply
+  fs::remove_all(dir);
+}
+
+std::vector<std::string> replies(Udp& c, int ms) {
+  std::vector<std::string> out;
+  while (auto m = c.recv(ms))
+    if (m->rfind("(see_global", 0) != 0 && m->rfind("(hear", 0) != 0) out.push_back(*m);
+  return out;
+}
+
+bool has(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+
+// The limits rcssserver 19 puts on online-coach substitutions (protocol.md §11, physics.md §14.2).
+TEST(CoachLoopback, SimKeepsTheServersTypeLimits) {
+  sim::server::Server server(server_config());
+  std::string error;
+  ASSERT_TRUE(server.open(error)) << error;
+  std::thread run([&] { server.run(); });
+  Player a(server.player_port(), "LimitT", true);
+  Player b(server.player_port(), "LimitT", false);
+  a.pump(200);
+  b.pump(200);
+  Udp coach(server.coach_port());
+  coach.send("(init LimitT (version 19))");
+  auto r = replies(coach, 300);
+  ASSERT_FALSE(r.empty());
+  EXPECT_EQ(r.front(), "(init l ok)");
+  coach.send("(change_player_type 1 3)");
+  r = replies(coach, 200);
+  EXPECT_TRUE(has(r, "(ok change_player_type 1 3)"));
+  EXPECT_TRUE(has(r, "(change_player_type 1 3)"));
+  coach.send("(change_player_type 2 3)");  // pt_max 1: player 1 has type 3
+  EXPECT_TRUE(has(replies(coach, 200), "(warning max_of_that_type_on_field)"));
+  coach.send("(change_player_type 1 3)");  // his own type again is fine
+  EXPECT_TRUE(has(replies(coach, 200), "(ok change_player_type 1 3)"));
+  coach.send("(change_player_type 2 18)");
+  EXPECT_TRUE(has(replies(coach, 200), "(error out_of_range_player_type)"));
+  coach.send("(change_player_type 9 4)");
+  EXPECT_TRUE(has(replies(coach, 200), "(warning no_such_player)"));
+  coach.send("(change_player_type 2 0)");  // type 0 counts too (allow_mult_default_type is off)
+  EXPECT_TRUE(has(replies(coach, 200), "(ok change_player_type 2 0)"));
+  coach.send("(change_player_type 1 0)");
+  EXPECT_TRUE(has(replies(coach, 200), "(warning max_of_that_type_on_field)"));
+  coach.send("(bye)");
+  server.request_stop();
+  run.join();
 }
 
 }  // namespace
