@@ -1,4 +1,5 @@
-add_library(fullback_match STATIC src/match_stats.cpp src/match_report.cpp src/match_runner.cpp)
+add_library(fullback_match STATIC src/match_stats.cpp src/match_report.cpp src/match_runner.cpp src/rcg_reader.cpp
+            src/shot_counter.cpp)
 target_include_directories(fullback_match PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fullback_match PUBLIC Threads::Threads PRIVATE fullback_warnings)
 

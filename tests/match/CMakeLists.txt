@@ -1,4 +1,6 @@
-add_executable(match_test match_stats_test.cpp match_report_test.cpp match_runner_test.cpp)
+add_executable(match_test match_stats_test.cpp match_report_test.cpp match_runner_test.cpp rcg_reader_test.cpp
+               shot_counter_test.cpp)
 target_link_libraries(match_test PRIVATE fullback_match fullback_warnings GTest::gtest_main)
-target_compile_definitions(match_test PRIVATE FAKE_SERVER="${CMAKE_CURRENT_SOURCE_DIR}/fake_server.sh")
+target_compile_definitions(match_test PRIVATE FAKE_SERVER="${CMAKE_CURRENT_SOURCE_DIR}/fake_server.sh"
+                           FULLBACK_MATCH_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/match")
 gtest_discover_tests(match_test)
