@@ -54,6 +54,38 @@ TEST(Report, RatesWithoutTrialsAreNotAvailable) {
   EXPECT_NE(out.str().find("expected win rate       n/a"), std::string::npos) << out.str();
 }
 
+TEST(Report, ShotsWithoutGameLogsReadNotAvailable) {
+  std::vector<MatchResult> rs;
+  const MatchSummary s = sample(rs);  // no shots anywhere
+  std::ostringstream table, json, md;
+  write_console_table(table, {"A", "B", "fullback-sim", 30}, s);
+  write_json(json, {"A", "B", "fullback-sim", 30}, s, rs);
+  write_markdown(md, {"A", "B", "fullback-sim", 30}, s);
+  EXPECT_NE(table.str().find("avg shots for/against   n/a"), std::string::npos) << table.str();
+  EXPECT_NE(json.str().find("\"avg_shots_for\": null"), std::string::npos) << json.str();
+  EXPECT_NE(json.str().find("\"shots_for\": null"), std::string::npos) << json.str();
+  EXPECT_EQ(json.str().find("\"shots_for\": -1"), std::string::npos) << json.str();
+  EXPECT_NE(md.str().find("| n/a | n/a |"), std::string::npos) << md.str();
+}
+
+TEST(Report, ShotsFromSomeMatchesAreShownWithTheirCount) {
+  std::vector<MatchResult> rs;
+  sample(rs);
+  rs[0].shots_for = 4;
+  rs[0].shots_against = 1;
+  rs[0].shots_on_target_for = 3;
+  rs[0].shots_on_target_against = 0;
+  const MatchSummary s = summarize(rs);
+  std::ostringstream table, md;
+  write_console_table(table, {"A", "B", "fullback-sim", 30}, s);
+  write_markdown(md, {"A", "B", "fullback-sim", 30, 2.0}, s);
+  EXPECT_NE(table.str().find("avg shots for/against   4.00 / 1.00   (on target 3.00 / 0.00; 1 of 4 valid matches)"),
+            std::string::npos)
+      << table.str();
+  EXPECT_NE(md.str().find("| 4.00 | 1.00 |"), std::string::npos) << md.str();
+  EXPECT_NE(md.str().find("2.0 m outside the posts"), std::string::npos) << md.str();
+}
+
 TEST(Report, MarkdownTableRow) {
   std::vector<MatchResult> rs;
   const MatchSummary s = sample(rs);

@@ -2,7 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fullback/match/match_report.h>
+
+#include "synthetic_rcg.h"
 
 namespace fullback::match {
 namespace {
@@ -59,9 +66,120 @@ TEST(RunSeries, PlaysMatchesInParallelAndMapsSides) {
     EXPECT_EQ(r.goals_for, r.index % 2 == 0 ? 2 : 1) << r.index;
     EXPECT_EQ(r.goals_against, r.index % 2 == 0 ? 1 : 2) << r.index;
     EXPECT_LT(r.wall_seconds, 15.0);
+    // No game log was written: shots are unknown, not zero.
+    EXPECT_EQ(r.shots_for, -1);
+    EXPECT_EQ(r.shots_against, -1);
+    EXPECT_NE(r.shots_note.find("cannot open"), std::string::npos) << r.shots_note;
   }
   EXPECT_TRUE(std::filesystem::exists(out / "match_0" / "server.log"));
   std::filesystem::remove_all(out);
+}
+
+/// A log in which the left team has two shots (one on target) and the right team one.
+std::string two_to_one_shots_log() {
+  testing::SyntheticRcg g;
+  g.players = {{'l', 9, 35.0, 0.0}, {'r', 9, -35.0, 3.0}};
+  g.playmode("play_on");
+  g.kick(0, 35.5, 0.0, 2.5, 0.0);
+  g.playmode("goal_kick_r");
+  g.show(47, 9, 0, 0);
+  g.playmode("play_on");
+  g.kick(0, 35.5, 0.0, 2.5, 7.5 / 6.8);  // just wide of the post
+  g.playmode("goal_kick_r");
+  g.show(47, 9, 0, 0);
+  g.playmode("play_on");
+  g.kick(1, -35.5, 3.0, -2.5, 0.0);
+  g.show(0, 0, 0, 0);
+  return g.text();
+}
+
+TEST(RunSeries, ShotsFromTheGameLogReachTheReportsForTheTeamUnderTest) {
+  const auto out = std::filesystem::temp_directory_path() / "fullback_match_runner_test_shots";
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out);
+  const auto rcg = out / "staged.rcg";
+  {
+    std::ofstream f(rcg);
+    f << two_to_one_shots_log();
+  }
+  ::setenv("FAKE_RCG", rcg.c_str(), 1);
+  RunnerConfig cfg;
+  cfg.server = FAKE_SERVER;
+  cfg.left_cmd = "true";
+  cfg.right_cmd = "true";
+  cfg.matches = 2;
+  cfg.alternate_sides = true;
+  cfg.base_port = 29200;
+  cfg.right_team_delay_seconds = 0;
+  cfg.team_exit_grace_seconds = 0.2;
+  cfg.out_dir = (out / "series").string();
+  const auto results = run_series(cfg, nullptr);
+  ::unsetenv("FAKE_RCG");
+  ASSERT_EQ(results.size(), 2u);
+  ASSERT_TRUE(results[0].valid) << results[0].invalid_reason;
+  EXPECT_TRUE(std::filesystem::exists(out / "series" / "match_0" / "match_0.rcg"));
+  // Match 0: the team under test is left (2 shots, 1 on target); match 1 puts it on the right.
+  EXPECT_EQ(results[0].shots_for, 2);
+  EXPECT_EQ(results[0].shots_against, 1);
+  EXPECT_EQ(results[0].shots_on_target_for, 1);
+  EXPECT_EQ(results[0].shots_on_target_against, 1);
+  EXPECT_TRUE(results[0].shots_note.empty()) << results[0].shots_note;
+  EXPECT_EQ(results[1].shots_for, 1);
+  EXPECT_EQ(results[1].shots_against, 2);
+
+  const MatchSummary s = summarize(results);
+  std::ostringstream json, table;
+  write_json(json, {"A", "B", "fake", 30}, s, results);
+  write_console_table(table, {"A", "B", "fake", 30}, s);
+  EXPECT_NE(json.str().find("\"avg_shots_for\": 1.5000, \"avg_shots_against\": 1.5000"), std::string::npos)
+      << json.str();
+  EXPECT_NE(json.str().find("\"side\": \"l\", \"shots_for\": 2, \"shots_against\": 1"), std::string::npos)
+      << json.str();
+  EXPECT_NE(json.str().find("\"side\": \"r\", \"shots_for\": 1, \"shots_against\": 2"), std::string::npos)
+      << json.str();
+  EXPECT_NE(table.str().find("avg shots for/against   1.50 / 1.50"), std::string::npos) << table.str();
+  std::filesystem::remove_all(out);
+}
+
+TEST(ApplyGameLog, AnUnreadableLogLeavesShotsUnknown) {
+  MatchResult r;
+  r.valid = true;
+  RcgShotReport log;
+  log.read.error = "x.rcg: cannot open game log";
+  apply_game_log(log, "A", "B", r);
+  EXPECT_EQ(r.shots_for, -1);
+  EXPECT_EQ(r.shots_against, -1);
+  EXPECT_EQ(r.shots_note, log.read.error);
+  log.read.ok = true;  // readable but empty (the server died before the first cycle)
+  apply_game_log(log, "A", "B", r);
+  EXPECT_EQ(r.shots_for, -1);
+}
+
+TEST(ApplyGameLog, TeamNamesInTheLogCorrectTheSides) {
+  RcgShotReport log;
+  log.read.ok = true;
+  log.read.stats.shows = 10;
+  log.left_team = "Opp";
+  log.right_team = "Ours";  // the team under test connected late and got the right side
+  log.shots.side[0].shots = 5;
+  log.shots.side[1].shots = 2;
+  MatchResult r;
+  r.valid = true;
+  r.goals_for = 3;  // as read with the assumed sides: left 3 - right 1
+  r.goals_against = 1;
+  apply_game_log(log, "Ours", "Opp", r);
+  EXPECT_TRUE(r.under_test_on_right);
+  EXPECT_EQ(r.goals_for, 1);
+  EXPECT_EQ(r.goals_against, 3);
+  EXPECT_EQ(r.shots_for, 2);
+  EXPECT_EQ(r.shots_against, 5);
+
+  MatchResult unnamed;  // labels that are not the teams' names change nothing
+  unnamed.goals_for = 3;
+  apply_game_log(log, "left", "right", unnamed);
+  EXPECT_FALSE(unnamed.under_test_on_right);
+  EXPECT_EQ(unnamed.goals_for, 3);
+  EXPECT_EQ(unnamed.shots_for, 5);
 }
 
 TEST(RunSeries, MissingScoreMakesTheMatchInvalid) {

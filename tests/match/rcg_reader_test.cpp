@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 #include <vector>
 
@@ -197,6 +200,31 @@ TEST(RcgReader, ATruncatedFileStillGivesItsCompleteLines) {
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.stats.skipped, 1);
   EXPECT_EQ(rec.shows.size(), 18u);
+}
+
+TEST(RcgReader, SurvivesRandomCorruptionOfARealLog) {
+  const std::string clean = slurp(kData + "/rcssserver_shot.rcg");
+  std::mt19937 rng(12345);
+  for (int round = 0; round < 200; ++round) {
+    std::string text = clean;
+    const int edits = 1 + round % 20;
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t i = rng() % text.size();
+      switch (rng() % 4) {
+        case 0: text[i] = static_cast<char>(rng() % 256); break;
+        case 1: text[i] = "()\n \"0x-e."[rng() % 10]; break;
+        case 2: text.erase(i, 1 + rng() % 200); break;
+        default: text.resize(std::min(text.size(), i + 1)); break;  // cut off
+      }
+      if (text.size() < 2) text = "ULG6\n";
+    }
+    Recorder rec;
+    const RcgReadResult r = read_rcg_text(text, rec);
+    if (!r.ok) continue;  // the header itself was hit
+    EXPECT_LE(r.stats.shows + r.stats.skipped, r.stats.lines);
+    EXPECT_EQ(static_cast<long>(rec.shows.size()), r.stats.shows);
+    for (const RcgShow& s : rec.shows) EXPECT_TRUE(std::isfinite(s.ball_x) && std::isfinite(s.ball_vy));
+  }
 }
 
 }  // namespace

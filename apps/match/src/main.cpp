@@ -1,6 +1,6 @@
 // fullback-match: plays N matches between two team start commands and reports W/D/L, win
-// rate, expected win rate W/(W+L) with 95% CIs, goal distributions (console, JSON, Markdown,
-// PNG plot when Debian's python3-matplotlib is installed).
+// rate, expected win rate W/(W+L) with 95% CIs, goal distributions, shots counted from each
+// match's game log (console, JSON, Markdown, PNG plot when Debian's python3-matplotlib is installed).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -18,6 +18,8 @@ constexpr std::string_view kUsage = R"(usage: fullback-match --left CMD --right 
 
 Plays matches between two teams and reports their statistics. CMD is a shell command that
 starts a whole team; {host}, {port}, {olcoach_port}, {match} and {logdir} are replaced.
+Shots come from each match's game log (OUT/match_N/match_N.rcg; definition in docs/match.md).
+Give --left-name/--right-name the teams' real names to have sides checked against the log.
 
 options:
   --left CMD            team under test (connects first, plays on the left)
@@ -34,6 +36,7 @@ options:
   --alternate-sides     put the team under test on the right in odd matches
   --timeout S           per-match timeout in seconds (default 1800)
   --out DIR             output directory (default match-out)
+  --shot-margin M       metres outside the posts that still count as a shot (default 1)
   --plot-script PATH    goal-distribution plotter (default: tools/plot_goals.py next to the source)
   -h, --help            this text
 )";
@@ -90,6 +93,16 @@ int main(int argc, char** argv) {
     else if (a == "--timeout") cfg.timeout_seconds = integer("--timeout");
     else if (a == "--out") cfg.out_dir = value("--out");
     else if (a == "--plot-script") plot_script = value("--plot-script");
+    else if (a == "--shot-margin") {
+      const std::string v = value("--shot-margin");
+      char* end = nullptr;
+      const double m = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(m >= 0 && m <= 20)) {
+        std::fprintf(stderr, "fullback-match: --shot-margin: '%s' is not a distance in 0..20 m\n", v.c_str());
+        return 2;
+      }
+      cfg.shots.goal_margin = m;
+    }
     else {
       std::fprintf(stderr, "fullback-match: unknown option '%s' (see --help)\n", argv[i]);
       return 2;
@@ -102,7 +115,8 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(cfg.out_dir);
   const auto results = fullback::match::run_series(cfg, progress_bar);
   const auto summary = fullback::match::summarize(results);
-  const fullback::match::SeriesInfo info{cfg.left_name, cfg.right_name, cfg.server, cfg.half_time_seconds};
+  const fullback::match::SeriesInfo info{cfg.left_name, cfg.right_name, cfg.server, cfg.half_time_seconds,
+                                         cfg.shots.goal_margin};
 
   fullback::match::write_console_table(std::cout, info, summary);
   const std::filesystem::path out(cfg.out_dir);

@@ -66,6 +66,13 @@ std::string interval(const Proportion& p) {
   return buf;
 }
 
+/// A count that may be missing (-1) as JSON.
+std::string json_count(int v) { return v < 0 ? std::string("null") : std::to_string(v); }
+
+/// An average that may be missing (-1): "n/a" in text, null in JSON.
+std::string avg_or_na(double v) { return v < 0 ? std::string("n/a") : num(v); }
+std::string json_avg(double v) { return v < 0 ? std::string("null") : num(v, 4); }
+
 void distribution_rows(std::ostream& out, const std::map<int, int>& d, int total, std::string_view indent) {
   for (const auto& [k, v] : d) {
     out << indent << (k >= 0 ? " " : "") << k << ": " << v;
@@ -84,7 +91,11 @@ void write_console_table(std::ostream& out, const SeriesInfo& info, const MatchS
   out << "  expected win rate       " << interval(s.expected_win_rate) << "   (W/(W+L))\n";
   out << "  avg goals for/against   " << num(s.avg_goals_for) << " / " << num(s.avg_goals_against) << '\n';
   if (s.avg_shots_for >= 0)
-    out << "  avg shots for/against   " << num(s.avg_shots_for) << " / " << num(s.avg_shots_against) << '\n';
+    out << "  avg shots for/against   " << num(s.avg_shots_for) << " / " << num(s.avg_shots_against)
+        << "   (on target " << num(s.avg_shots_on_target_for) << " / " << num(s.avg_shots_on_target_against) << "; "
+        << s.shot_matches << " of " << s.valid << " valid matches)\n";
+  else
+    out << "  avg shots for/against   n/a   (no readable game log)\n";
   out << "  disconnects             " << s.disconnects << '\n';
   out << "  goals for:\n";
   distribution_rows(out, s.goals_for_distribution, s.valid, "    ");
@@ -107,9 +118,10 @@ void write_json(std::ostream& out, const SeriesInfo& info, const MatchSummary& s
   out << "  \"expected_win_rate\": " << json_proportion(s.expected_win_rate) << ",\n";
   out << "  \"avg_goals_for\": " << num(s.avg_goals_for, 4) << ", \"avg_goals_against\": " << num(s.avg_goals_against, 4)
       << ",\n";
-  if (s.avg_shots_for >= 0)
-    out << "  \"avg_shots_for\": " << num(s.avg_shots_for, 4) << ", \"avg_shots_against\": "
-        << num(s.avg_shots_against, 4) << ",\n";
+  out << "  \"avg_shots_for\": " << json_avg(s.avg_shots_for) << ", \"avg_shots_against\": "
+      << json_avg(s.avg_shots_against) << ", \"avg_shots_on_target_for\": " << json_avg(s.avg_shots_on_target_for)
+      << ", \"avg_shots_on_target_against\": " << json_avg(s.avg_shots_on_target_against)
+      << ", \"shot_matches\": " << s.shot_matches << ", \"shot_margin_m\": " << num(info.shot_margin_m, 2) << ",\n";
   out << "  \"disconnects\": " << s.disconnects << ",\n";
   out << "  \"goals_for_distribution\": " << json_distribution(s.goals_for_distribution) << ",\n";
   out << "  \"goals_against_distribution\": " << json_distribution(s.goals_against_distribution) << ",\n";
@@ -119,10 +131,14 @@ void write_json(std::ostream& out, const SeriesInfo& info, const MatchSummary& s
     const MatchResult& r = results[i];
     out << (i ? ",\n    " : "\n    ") << "{\"index\": " << r.index << ", \"valid\": " << (r.valid ? "true" : "false")
         << ", \"goals_for\": " << r.goals_for << ", \"goals_against\": " << r.goals_against
-        << ", \"shots_for\": " << r.shots_for << ", \"shots_against\": " << r.shots_against
+        << ", \"side\": \"" << (r.under_test_on_right ? 'r' : 'l') << '"'
+        << ", \"shots_for\": " << json_count(r.shots_for) << ", \"shots_against\": " << json_count(r.shots_against)
+        << ", \"shots_on_target_for\": " << json_count(r.shots_on_target_for)
+        << ", \"shots_on_target_against\": " << json_count(r.shots_on_target_against)
         << ", \"disconnects\": " << r.disconnects << ", \"cycles\": " << r.cycles
         << ", \"wall_seconds\": " << num(r.wall_seconds, 1);
     if (!r.valid) out << ", \"invalid_reason\": " << json_string(r.invalid_reason);
+    if (!r.shots_note.empty()) out << ", \"shots_note\": " << json_string(r.shots_note);
     out << "}";
   }
   out << (results.empty() ? "]\n" : "\n  ]\n");
@@ -133,11 +149,18 @@ void write_markdown(std::ostream& out, const SeriesInfo& info, const MatchSummar
   out << "## " << info.left_name << " vs " << info.right_name << "\n\n";
   out << "Server: `" << info.server << "`, half time " << info.half_time_seconds << " s, " << s.played
       << " matches (" << s.valid << " valid, " << s.invalid << " invalid, " << s.disconnects << " disconnects).\n\n";
-  out << "| W | D | L | win rate (95% CI) | expected win rate W/(W+L) (95% CI) | goals for | goals against |\n";
-  out << "|---|---|---|---|---|---|---|\n";
+  out << "| W | D | L | win rate (95% CI) | expected win rate W/(W+L) (95% CI) | goals for | goals against |"
+         " shots for | shots against |\n";
+  out << "|---|---|---|---|---|---|---|---|---|\n";
   out << "| " << s.wins << " | " << s.draws << " | " << s.losses << " | " << interval(s.win_rate) << " | "
-      << interval(s.expected_win_rate) << " | " << num(s.avg_goals_for) << " | " << num(s.avg_goals_against)
-      << " |\n\n";
+      << interval(s.expected_win_rate) << " | " << num(s.avg_goals_for) << " | " << num(s.avg_goals_against) << " | "
+      << avg_or_na(s.avg_shots_for) << " | " << avg_or_na(s.avg_shots_against) << " |\n\n";
+  if (s.avg_shots_for >= 0)
+    out << "Shots (on target) per match from the game logs of " << s.shot_matches << " of " << s.valid
+        << " valid matches: " << num(s.avg_shots_for) << " (" << num(s.avg_shots_on_target_for) << ") for, "
+        << num(s.avg_shots_against) << " (" << num(s.avg_shots_on_target_against)
+        << ") against. A shot is a kick whose free ball path crosses the goal line at most "
+        << num(info.shot_margin_m, 1) << " m outside the posts (docs/match.md).\n\n";
   out << "| goal difference | matches |\n|---|---|\n";
   for (const auto& [k, v] : s.goal_difference_distribution) out << "| " << k << " | " << v << " |\n";
   out << '\n';

@@ -89,6 +89,32 @@ bool parse_server_output(std::string_view text, ServerOutcome& out) {
   return found;
 }
 
+void apply_game_log(const RcgShotReport& log, std::string_view under_test_name, std::string_view opponent_name,
+                    MatchResult& r) {
+  if (!log.read.ok) {
+    r.shots_note = log.read.error;
+    return;
+  }
+  if (log.read.stats.shows == 0) {
+    r.shots_note = "game log has no show lines";
+    return;
+  }
+  if (under_test_name != opponent_name) {
+    const bool log_left = log.left_team == under_test_name && log.right_team == opponent_name;
+    const bool log_right = log.left_team == opponent_name && log.right_team == under_test_name;
+    if ((log_left && r.under_test_on_right) || (log_right && !r.under_test_on_right)) {
+      r.under_test_on_right = log_right;
+      std::swap(r.goals_for, r.goals_against);
+    }
+  }
+  const SideShots& us = log.shots.side[r.under_test_on_right ? 1 : 0];
+  const SideShots& them = log.shots.side[r.under_test_on_right ? 0 : 1];
+  r.shots_for = us.shots;
+  r.shots_against = them.shots;
+  r.shots_on_target_for = us.on_target;
+  r.shots_on_target_against = them.on_target;
+}
+
 namespace {
 
 /// A child process in its own process group, so the whole team can be stopped.
@@ -227,10 +253,13 @@ MatchResult play_one(const RunnerConfig& cfg, int index, int slot) {
     return r;
   }
   r.valid = true;
+  r.under_test_on_right = swapped;
   r.goals_for = swapped ? o.right_goals : o.left_goals;
   r.goals_against = swapped ? o.left_goals : o.right_goals;
   r.disconnects = o.disconnects;
   r.cycles = o.cycles;
+  // The server options above log every match to <dir>/<name>.rcg (both servers).
+  apply_game_log(count_shots((dir / (name + ".rcg")).string(), cfg.shots), cfg.left_name, cfg.right_name, r);
   return r;
 }
 

@@ -1,5 +1,6 @@
 #include <fullback/match/match_stats.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fullback::match {
@@ -24,8 +25,8 @@ Proportion wilson_interval(int successes, int trials, double z) {
 MatchSummary summarize(const std::vector<MatchResult>& results) {
   MatchSummary s;
   s.played = static_cast<int>(results.size());
-  long goals_for = 0, goals_against = 0, shots_for = 0, shots_against = 0;
-  int shot_matches = 0;
+  long goals_for = 0, goals_against = 0, shots_for = 0, shots_against = 0, on_target_for = 0, on_target_against = 0;
+  int& shot_matches = s.shot_matches;
   for (const MatchResult& r : results) {
     s.disconnects += r.disconnects;
     if (!r.valid) {
@@ -44,6 +45,8 @@ MatchSummary summarize(const std::vector<MatchResult>& results) {
     if (r.shots_for >= 0 && r.shots_against >= 0) {
       shots_for += r.shots_for;
       shots_against += r.shots_against;
+      on_target_for += std::max(0, r.shots_on_target_for);
+      on_target_against += std::max(0, r.shots_on_target_against);
       ++shot_matches;
     }
   }
@@ -56,6 +59,8 @@ MatchSummary summarize(const std::vector<MatchResult>& results) {
   if (shot_matches > 0) {
     s.avg_shots_for = static_cast<double>(shots_for) / shot_matches;
     s.avg_shots_against = static_cast<double>(shots_against) / shot_matches;
+    s.avg_shots_on_target_for = static_cast<double>(on_target_for) / shot_matches;
+    s.avg_shots_on_target_against = static_cast<double>(on_target_against) / shot_matches;
   }
   return s;
 }

@@ -13,6 +13,7 @@ struct SeriesInfo {
   std::string right_name;      ///< opponent
   std::string server;          ///< "fullback-sim" or "rcssserver" (path)
   int half_time_seconds = 300;
+  double shot_margin_m = 1.0;  ///< ShotOptions::goal_margin the shots were counted with
 };
 
 void write_console_table(std::ostream& out, const SeriesInfo& info, const MatchSummary& s);

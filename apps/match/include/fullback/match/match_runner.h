@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <fullback/match/match_stats.h>
+#include <fullback/match/shot_counter.h>
 
 namespace fullback::match {
 
@@ -29,6 +30,7 @@ struct RunnerConfig {
   double right_team_delay_seconds = 1.5;  ///< so the left command connects first and gets side l
   double team_exit_grace_seconds = 3.0;   ///< after the server exits, before teams are stopped
   std::string out_dir = "match-out";
+  ShotOptions shots;                      ///< how shots are counted from each match's .rcg
 };
 
 /// Called after each finished match with all results so far.
@@ -49,5 +51,12 @@ struct ServerOutcome {
   int cycles = 0;   ///< last cycle mentioned, 0 if unknown
 };
 bool parse_server_output(std::string_view text, ServerOutcome& out);
+
+/// Fills a valid result's shots from its game log. The team under test's side is under_test_on_right,
+/// unless the log's team names show the two labels the other way round (a team that connected
+/// late got the other side): then the goals are swapped too. Unreadable log: shots stay -1 and
+/// shots_note says why.
+void apply_game_log(const RcgShotReport& log, std::string_view under_test_name, std::string_view opponent_name,
+                    MatchResult& r);
 
 }  // namespace fullback::match

@@ -14,8 +14,12 @@ struct MatchResult {
   std::string invalid_reason;
   int goals_for = 0;           ///< goals of the team under test
   int goals_against = 0;
-  int shots_for = -1;          ///< -1: not reported by the server
+  int shots_for = -1;          ///< from the match's .rcg (shot_counter.h); -1: no readable log
   int shots_against = -1;
+  int shots_on_target_for = -1;
+  int shots_on_target_against = -1;
+  bool under_test_on_right = false;  ///< the side the team under test played on
+  std::string shots_note;      ///< why shots are -1 (the log's error), empty otherwise
   int disconnects = 0;         ///< players of either team that left before the end
   int cycles = 0;
   double wall_seconds = 0;
@@ -41,8 +45,11 @@ struct MatchSummary {
   Proportion expected_win_rate;  ///< wins / (wins + losses), draws left out
   double avg_goals_for = 0;
   double avg_goals_against = 0;
+  int shot_matches = 0;          ///< valid matches with shots (a readable .rcg)
   double avg_shots_for = -1;     ///< -1 when no match reported shots
   double avg_shots_against = -1;
+  double avg_shots_on_target_for = -1;
+  double avg_shots_on_target_against = -1;
   int disconnects = 0;
   std::map<int, int> goals_for_distribution;      ///< goals -> matches
   std::map<int, int> goals_against_distribution;
