@@ -88,11 +88,21 @@ TEST(RcgReader, ReadsATrimmedFullbackSimLog) {
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.stats.version, 6);
   EXPECT_EQ(r.stats.skipped, 0);
-  EXPECT_GT(r.stats.shows, 20);
+  EXPECT_EQ(r.stats.shows, 18);  // cycles 160..175, with 3 of the stopped shows at 173
+  EXPECT_EQ(rec.left, "Default");
+  EXPECT_EQ(rec.right, "Starter");
   EXPECT_EQ(rec.score_l, 1);
   bool goal = false;
-  for (const auto& [t, m] : rec.modes) goal |= m == "goal_l" && t == 510;
+  for (const auto& [t, m] : rec.modes) goal |= m == "goal_l" && t == 173;
   EXPECT_TRUE(goal);
+  // (show 170 ...): l10 and r7 both kicked at cycle 169.
+  const RcgShow& s169 = rec.shows.at(169 - 160);
+  const RcgShow& s170 = rec.shows.at(170 - 160);
+  ASSERT_EQ(s170.time, 170);
+  EXPECT_EQ(s170.players[RcgShow::slot(RcgSide::Left, 10)].kick_count,
+            s169.players[RcgShow::slot(RcgSide::Left, 10)].kick_count + 1);
+  EXPECT_EQ(s170.players[RcgShow::slot(RcgSide::Right, 7)].kick_count,
+            s169.players[RcgShow::slot(RcgSide::Right, 7)].kick_count + 1);
 }
 
 TEST(RcgReader, StreamsAFileTheSameAsText) {

@@ -135,6 +135,40 @@ TEST(ShotCounter, RepeatedKicksOfOnePlayerAreOneShotButLaterOnesAreNew) {
   EXPECT_EQ(count_shots_text(g.text()).shots.left().shots, 2);
 }
 
+TEST(ShotCounter, AKickByTheOtherSideInBetweenStartsANewShot) {
+  SyntheticRcg g = attackers();
+  g.players[1].x = 38.5;  // r9 stands where the first shot passes
+  g.players[1].y = 0.0;
+  g.kick(0, 35.5, 0.0, 2.5, 0.0);  // ball at 38 after the kick
+  ++g.players[1].kicks;            // r9 blocks: the ball comes back to l9
+  g.players[0].x = 36.5;
+  g.show(37.0, 0, -0.94, 0);
+  ++g.players[0].kicks;            // l9 again, 2 cycles after its first shot
+  g.show(39.5, 0, 2.35, 0);
+  const RcgShotReport r = count_shots_text(g.text());
+  EXPECT_EQ(r.shots.kicks, 3);
+  EXPECT_EQ(r.shots.left().shots, 2);
+}
+
+TEST(ShotCounter, AGoalAfterADuelKickGoesToTheScoringSide) {
+  SyntheticRcg g = attackers();
+  g.players[1].x = 36.0;  // r9 kicks the ball in the same cycle as l9
+  g.players[1].y = 0.5;
+  g.show(35.5, 0, 0, 0);
+  ++g.players[0].kicks;
+  ++g.players[1].kicks;
+  g.show(38.0, 0, 2.35, 0);
+  g.show(40.2, 0, 2.2, 0);
+  g.playmode("goal_l");
+  g.show(52.6, 0, 0, 0);
+  const RcgShotReport r = count_shots_text(g.text());
+  EXPECT_EQ(r.shots.kicks, 2);
+  EXPECT_EQ(r.shots.left().shots, 1);
+  EXPECT_EQ(r.shots.left().goals, 1);
+  EXPECT_EQ(r.shots.right().shots, 0);
+  EXPECT_EQ(r.shots.right().goals, 0);
+}
+
 TEST(ShotCounter, AGoalIsCreditedToTheLastShotOfTheScoringSide) {
   SyntheticRcg g = attackers();
   g.kick(0, 35.5, 0.0, 2.5, 0.0);
@@ -185,13 +219,15 @@ TEST(ShotCounter, FindsTheShotInARealRcssserverLog) {
 }
 
 TEST(ShotCounter, CreditsTheGoalInARealFullbackSimLog) {
-  // fullback-sim: l10 shoots at cycle 493, the ball rolls in at 510 (goal_l).
+  // fullback-sim, Default vs Starter: l10 shoots at cycle 169 in a duel with r7 (both kick in
+  // that cycle), the ball rolls in at 173 (goal_l).
   ShotList list;
   const RcgReadResult r = read_rcg(kData + "/fullback_sim_goal.rcg", list);
   ASSERT_TRUE(r.ok) << r.error;
   ASSERT_EQ(list.shots.size(), 1u);
+  EXPECT_EQ(list.shots[0].side, RcgSide::Left);
   EXPECT_EQ(list.shots[0].unum, 10);
-  EXPECT_EQ(list.shots[0].time, 493);
+  EXPECT_EQ(list.shots[0].time, 169);
   EXPECT_FALSE(list.shots[0].from_goal);
   EXPECT_EQ(list.stats().left().goals, 1);
   EXPECT_EQ(list.stats().left().on_target, 1);

@@ -57,36 +57,37 @@ void ShotCounter::kick_event(int slot, const RcgShow& before, const RcgShow& aft
     }
   }
   SideShots& s = stats_.side[side_index(slot)];
-  if (last_kicker_ == slot && last_kick_shot_ && before.time - last_kick_time_ <= opt_.repeat_window_cycles) {
+  LastKick& last = last_[side_index(slot)];
+  if (last.slot == slot && last.shot && before.time - last.time <= opt_.repeat_window_cycles) {
     // The same player again with no one else touching the ball: still the same shot.
-    if (on_target && !last_shot_on_target_) {
+    if (on_target && !last.on_target) {
       ++s.on_target;
-      last_shot_on_target_ = true;
+      last.on_target = true;
     }
   } else {
-    last_kick_shot_ = shot;
-    last_shot_on_target_ = on_target;
+    last.shot = shot;
+    last.on_target = on_target;
     if (shot) ++s.shots;
     if (on_target) ++s.on_target;
     if (shot) on_shot({before.time, RcgShow::side_of(slot), slot % 11 + 1, y, on_target, false});
   }
-  last_kicker_ = slot;
-  last_kick_time_ = before.time;
+  last.slot = slot;
+  last.time = before.time;
 }
 
 void ShotCounter::on_show(const RcgShow& show) {
   const bool consecutive = have_prev_ && (show.time == prev_.time || show.time == prev_.time + 1);
   if (consecutive && prev_mode_ == Mode::Playable) {
-    bool counted = false;
+    std::array<int, RcgShow::kSlots> kickers{};
+    int n = 0;
     for (int i = 0; i < RcgShow::kSlots; ++i) {
       const RcgPlayer& a = prev_.players[i];
       const RcgPlayer& b = show.players[i];
       if (!a.present || !b.present || b.kick_count <= a.kick_count) continue;
       if (std::hypot(a.x - prev_.ball_x, a.y - prev_.ball_y) > kickable_area(a.type) + opt_.kick_tolerance) continue;
-      kick_event(i, prev_, show);
-      counted = true;
+      kickers[n++] = i;
     }
-    if (!counted && mode_serial_ == prev_serial_) {
+    if (n == 0 && mode_serial_ == prev_serial_) {
       const double decay = params_.ball_decay;
       const double jump = std::hypot(show.ball_vx - prev_.ball_vx * decay, show.ball_vy - prev_.ball_vy * decay);
       const double noise = 2 * params_.ball_rand * std::hypot(prev_.ball_vx, prev_.ball_vy);
@@ -102,24 +103,33 @@ void ShotCounter::on_show(const RcgShow& show) {
             best = d;
           }
         }
-        if (nearest >= 0) kick_event(nearest, prev_, show);
+        if (nearest >= 0) kickers[n++] = nearest;
       }
+    }
+    if (n > 0) {
+      // A side with no kicker in this cycle: the other side touched the ball after its last kick.
+      bool kicked[2] = {false, false};
+      for (int k = 0; k < n; ++k) kicked[side_index(kickers[k])] = true;
+      for (int side = 0; side < 2; ++side)
+        if (!kicked[side]) last_[side] = LastKick{};
+      for (int k = 0; k < n; ++k) kick_event(kickers[k], prev_, show);
     }
   }
   if (pending_goal_) {
     pending_goal_ = false;
     const int scorer = mode_ == Mode::GoalLeft ? 0 : 1;
-    if (last_kicker_ >= 0 && side_index(last_kicker_) == scorer) {
+    const LastKick& last = last_[scorer];
+    if (last.slot >= 0) {  // the scoring side kicked last (possibly together with the other side)
       SideShots& s = stats_.side[scorer];
-      if (!last_kick_shot_) {
+      if (!last.shot) {
         ++s.shots;
-        on_shot({last_kick_time_, RcgShow::side_of(last_kicker_), last_kicker_ % 11 + 1, 0, true, true});
+        on_shot({last.time, RcgShow::side_of(last.slot), last.slot % 11 + 1, 0, true, true});
       }
-      if (!last_kick_shot_ || !last_shot_on_target_) ++s.on_target;
+      if (!last.shot || !last.on_target) ++s.on_target;
       ++s.goals;
     }
   }
-  if (mode_serial_ != prev_serial_) last_kicker_ = -1;  // a new play mode starts a new shot
+  if (mode_serial_ != prev_serial_) last_ = {};  // a new play mode starts a new shot
   prev_ = show;
   have_prev_ = true;
   prev_mode_ = mode_;

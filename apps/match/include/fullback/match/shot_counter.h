@@ -19,12 +19,14 @@
 //                within max_flight_cycles, with |y| at the crossing <= goal_width/2 + goal_margin
 //                (goal_width from server_param, default 14.02; margin default 1 m). Attributed to
 //                the kicker's side. A shot kick by the same player within repeat_window_cycles of its
-//                previous kick, with no other kick event and no play-mode change in between, is
-//                the same shot (a two-step kick, a dribble into goal), not a new one.
+//                previous kick, with no kick by the other side and no play-mode change in
+//                between, is the same shot (a two-step kick, a dribble into goal), not a new one.
 //   on target    a shot whose crossing is within |y| <= goal_width/2.
-//   goal         a shot that is the last kick event before the play mode turns goal_<its side>.
-//                A goal whose last kick was by the scoring side but was not counted as a shot
-//                (e.g. a deflection) is added as a shot on target. Own goals count for no one.
+//   goal         a shot that is its side's last kick event before the play mode turns
+//                goal_<its side>, with no later kick by the other side alone (both sides kicking
+//                in the same cycle is common in a tackle-free duel). A goal whose last kick by the
+//                scoring side was not counted as a shot (e.g. a deflection) is added as a shot on
+//                target. Own goals count for no one.
 #include <array>
 #include <string>
 
@@ -98,10 +100,15 @@ class ShotCounter : public RcgHandler {
   Mode prev_mode_ = Mode::Stopped;
   long prev_serial_ = 0;
 
-  int last_kicker_ = -1;
-  int last_kick_time_ = 0;        ///< slot of the last kick event, -1 after a play-mode change
-  bool last_kick_shot_ = false; ///< that kick event was (part of) a counted shot
-  bool last_shot_on_target_ = false;
+  /// Each side's latest kick event; cleared when the other side kicks alone or the play mode
+  /// changes, so slot >= 0 means "this side touched the ball last".
+  struct LastKick {
+    int slot = -1;
+    int time = 0;
+    bool shot = false;       ///< that kick was (part of) a counted shot
+    bool on_target = false;
+  };
+  std::array<LastKick, 2> last_{};
   bool pending_goal_ = false;   ///< a goal play mode came; credited at the next show
 };
 
