@@ -126,6 +126,7 @@ TEST(RunSeries, ShotsFromTheGameLogReachTheReportsForTheTeamUnderTest) {
   EXPECT_TRUE(results[0].shots_note.empty()) << results[0].shots_note;
   EXPECT_EQ(results[1].shots_for, 1);
   EXPECT_EQ(results[1].shots_against, 2);
+  EXPECT_EQ(results[0].cycles, 9);  // the staged log's last show: 3 x (kick: 2 shows, 1 more)
 
   const MatchSummary s = summarize(results);
   std::ostringstream json, table;

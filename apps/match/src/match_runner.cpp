@@ -113,6 +113,7 @@ void apply_game_log(const RcgShotReport& log, std::string_view under_test_name, 
   r.shots_against = them.shots;
   r.shots_on_target_for = us.on_target;
   r.shots_on_target_against = them.on_target;
+  if (r.cycles == 0) r.cycles = log.last_time;  // the server output does not say
 }
 
 namespace {

@@ -147,6 +147,10 @@ class ReportHandler : public ShotCounter {
     report_.score_left = score_l;
     report_.score_right = score_r;
   }
+  void on_show(const RcgShow& show) override {
+    ShotCounter::on_show(show);
+    report_.last_time = show.time;
+  }
 
  private:
   RcgShotReport& report_;

@@ -117,6 +117,7 @@ struct RcgShotReport {
   ShotStats shots;
   std::string left_team, right_team;  ///< from the last (team ...) line ("" if none)
   int score_left = 0, score_right = 0;
+  int last_time = 0;  ///< time of the last show: the match's length in cycles
 };
 
 /// Reads a .rcg file and counts its shots. read.ok is false (with read.error) when the file is
