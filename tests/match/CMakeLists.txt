@@ -4,3 +4,9 @@ target_link_libraries(match_test PRIVATE fullback_match fullback_warnings GTest:
 target_compile_definitions(match_test PRIVATE FAKE_SERVER="${CMAKE_CURRENT_SOURCE_DIR}/fake_server.sh"
                            FULLBACK_MATCH_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/match")
 gtest_discover_tests(match_test)
+
+# Separate binary: it links the counting global operator new (tests/common).
+add_executable(match_alloc_test rcg_alloc_test.cpp)
+target_link_libraries(match_alloc_test PRIVATE fullback_match fullback_test_counting_new fullback_warnings GTest::gtest)
+target_compile_definitions(match_alloc_test PRIVATE FULLBACK_MATCH_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/match")
+gtest_discover_tests(match_alloc_test)
