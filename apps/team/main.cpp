@@ -33,6 +33,7 @@ struct Options {
   std::string host, team_name, player, coach;
   bool no_coach = false;
   int port = 0;
+  int coach_port = 0;  ///< 0: --port + 2, else the team file's [server] coach_port
   int count = 11;
   int interval_ms = 100;
   bool dry_run = false;
@@ -41,12 +42,13 @@ struct Options {
 
 int usage(std::ostream& os, int code) {
   os << "usage: fullback-team --team FILE [--host H] [--port P] [--team-name N] [-n NUM]\n"
-        "                     [--player PATH] [--coach PATH] [--no-coach] [--interval-ms MS] [--dry-run]\n"
-        "                     [-- player args...]\n"
+        "                     [--player PATH] [--coach PATH] [--coach-port P] [--no-coach]\n"
+        "                     [--interval-ms MS] [--dry-run] [-- player args...]\n"
         "  Starts the first NUM players (default 11) of the team file, goalie first, then the online\n"
         "  coach (fullback-coach; not with --no-coach or [coach] enabled = false). --host, --port\n"
-        "  and --team-name override the team file (the coach then uses port + 2). --dry-run prints\n"
-        "  the commands only.\n";
+        "  and --team-name override the team file (the coach then uses port + 2 unless --coach-port\n"
+        "  says otherwise, e.g. for a server whose ports the system chose). --dry-run prints the\n"
+        "  commands only.\n";
   return code;
 }
 
@@ -114,6 +116,7 @@ int main(int argc, char** argv) {
     else if (a == "--player") o.player = value();
     else if (a == "--coach") o.coach = value();
     else if (a == "--no-coach") o.no_coach = true;
+    else if (a == "--coach-port") { if (!parse_int(value(), o.coach_port) || o.coach_port <= 0) return usage(std::cerr, 2); }
     else if (a == "--interval-ms") { if (!parse_int(value(), o.interval_ms)) return usage(std::cerr, 2); }
     else if (a == "--dry-run") o.dry_run = true;
     else if (a == "--help") return usage(std::cout, 0);
@@ -191,7 +194,7 @@ int main(int argc, char** argv) {
   }
   pid_t coach_pid = -1;
   if (!o.no_coach && cfg.coach.enabled) {
-    const int coach_port = o.port ? o.port + 2 : cfg.coach_port;
+    const int coach_port = o.coach_port ? o.coach_port : o.port ? o.port + 2 : cfg.coach_port;
     std::vector<std::string> args{find_coach(o, argv[0]), "--team-config", team_file, "--team", team_name,
                                   "--host", host, "--port", std::to_string(coach_port)};
     if (args[0].empty()) {

@@ -20,8 +20,13 @@ chmod +x "$tmp/fake-coach"
   || { echo "launcher failed"; cat "$tmp/launcher.err"; cat "$tmp/calls.txt"; exit 1; }
 n=$(wc -l < "$tmp/calls.txt")
 [ "$n" -eq 11 ] || { echo "expected 11 players, got $n"; cat "$tmp/calls.txt"; exit 1; }
-# The goalie (player 1 in the shipped team) starts first.
-head -n1 "$tmp/calls.txt" | grep -q -- "--goalie" || { echo "goalie not first"; cat "$tmp/calls.txt"; exit 1; }
+# The goalie (player 1 in the shipped team) starts first: judged from --dry-run's ordered list,
+# since the fake players append to calls.txt concurrently (in any order on a loaded machine).
+"$launcher" --team "$team" --player "$tmp/fake-player" --coach "$tmp/fake-coach" --dry-run --port 6111 > "$tmp/dry.txt"
+head -n1 "$tmp/dry.txt" | grep -q -- "--goalie" || { echo "goalie not first"; cat "$tmp/dry.txt"; exit 1; }
+tail -n1 "$tmp/dry.txt" | grep -q -- "fake-coach .*--port 6113$" || { echo "coach not last on port + 2"; cat "$tmp/dry.txt"; exit 1; }
+"$launcher" --team "$team" --player "$tmp/fake-player" --coach "$tmp/fake-coach" --dry-run --port 6111 --coach-port 7777 \
+  | tail -n1 | grep -q -- "--port 7777$" || { echo "--coach-port not used"; exit 1; }
 [ "$(grep -c -- "--goalie" "$tmp/calls.txt")" -eq 1 ] || { echo "one goalie expected"; cat "$tmp/calls.txt"; exit 1; }
 abs_team="$(cd "$(dirname "$team")" && pwd)/$(basename "$team")"
 [ "$(grep -c -- "^--team-config $abs_team --team Probe --host 127.0.0.1 --port 6111 --version 19" "$tmp/calls.txt")" -eq 11 ] \
