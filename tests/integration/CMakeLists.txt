@@ -50,6 +50,12 @@ target_compile_definitions(integration_match_test PRIVATE
   FULLBACK_INTEGRATION_RUNS_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs"
   FULLBACK_SHIPPED_TEAMS="${team_names}")
 add_dependencies(integration_match_test fullback-sim fullback-team fullback-player ${plugin_modules})
+if(TARGET fullback-coach)  # fullback-team starts it next to the players
+  add_dependencies(integration_match_test fullback-coach)
+  target_compile_definitions(integration_match_test PRIVATE FULLBACK_HAS_COACH=1)
+else()
+  target_compile_definitions(integration_match_test PRIVATE FULLBACK_HAS_COACH=0)
+endif()
 # One match at a time (22 players each on 2 cores), whatever ctest -j says; each is well under
 # a minute, the timeout is for the sanitizer build on a busy machine.
 gtest_discover_tests(integration_match_test

@@ -1,8 +1,11 @@
 #include "match_harness.h"
 
+#include <arpa/inet.h>
 #include <fcntl.h>
+#include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +13,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -105,13 +109,39 @@ std::vector<std::string> child_env(const Programs& p) {
 }
 
 /// "fullback-sim: player port P, ..." from the sim's console; nullopt until it is there.
-std::optional<int> player_port(const std::string& console) {
+std::optional<int> reported_player_port(const std::string& console) {
   constexpr std::string_view kKey = "fullback-sim: player port ";
   const std::size_t at = console.find(kKey);
   if (at == std::string::npos) return std::nullopt;
   const std::size_t end = console.find(',', at);
   if (end == std::string::npos) return std::nullopt;
   return std::stoi(console.substr(at + kKey.size(), end - at - kKey.size()));
+}
+
+/// True when UDP port `port` on loopback can be bound right now.
+bool udp_port_free(int port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool ok = ::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0;
+  ::close(fd);
+  return ok;
+}
+
+/// A base port P with P, P+1, P+2 free (players, trainer, online coach: fullback-team puts its
+/// coach on --port + 2). Drawn below the kernel's ephemeral range (32768+), where the clients'
+/// own sockets land, and away from fullback-match's defaults (17000+); the sim binding them is
+/// the real check, and the caller tries again when it fails.
+int free_port_triple(std::mt19937& rng) {
+  std::uniform_int_distribution<int> base(2000, 3199);
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    const int p = base(rng) * 10;
+    if (udp_port_free(p) && udp_port_free(p + 1) && udp_port_free(p + 2)) return p;
+  }
+  throw std::runtime_error("no three free UDP ports found");
 }
 
 /// A team: fullback-team with a team file, or eleven built-in fullback-players.
@@ -183,53 +213,60 @@ MatchRun play_match(const Programs& prog, const MatchSpec& spec) {
   const std::vector<std::string> env = child_env(prog);
   const fs::path sim_log = run.dir / "sim.log", result = run.dir / "result.json", rcg = run.dir / "match.rcg";
 
-  std::vector<std::string> sim_args{prog.sim.string(),
-                                    "server::port=0",
-                                    "server::coach_port=0",
-                                    "server::olcoach_port=0",
-                                    "server::synch_mode=true",
-                                    "server::auto_mode=true",
-                                    "server::connect_wait=200",  // steps of 50 ms before kick-off: 10 s
-                                    "server::kick_off_wait=5",
-                                    "server::game_over_wait=5",
-                                    "server::half_time=" + std::to_string(spec.half_seconds),
-                                    "server::nr_extra_halfs=0",
-                                    "server::penalty_shoot_outs=false",
-                                    "server::game_logging=true",
-                                    "server::text_logging=false",
-                                    "--seed",
-                                    "7",
-                                    "--game-log",
-                                    rcg.string(),
-                                    "--result",
-                                    result.string()};
-  sim_args.insert(sim_args.end(), spec.server_args.begin(), spec.server_args.end());
-  Process sim(sim_args, sim_log, env);
-  const auto sim_alive = [&] { return !sim.done(); };
-
-  std::optional<int> port;
-  wait_for_text(sim_log, Clock::now() + 20s, [&](const std::string& t) { return (port = player_port(t)).has_value(); },
-                sim_alive);
-  if (!port) {
-    sim.stop();
-    run.sim_exit = sim.exit_code();
+  std::mt19937 rng(std::random_device{}() ^ static_cast<unsigned>(::getpid()));
+  std::unique_ptr<Process> sim;
+  int port = 0;
+  for (int attempt = 0; attempt < 5 && port == 0; ++attempt) {
+    const int p = free_port_triple(rng);
+    std::vector<std::string> sim_args{prog.sim.string(),
+                                      "server::port=" + std::to_string(p),
+                                      "server::coach_port=" + std::to_string(p + 1),
+                                      "server::olcoach_port=" + std::to_string(p + 2),
+                                      "server::synch_mode=true",
+                                      "server::auto_mode=true",
+                                      "server::connect_wait=200",  // steps of 50 ms before kick-off: 10 s
+                                      "server::kick_off_wait=5",
+                                      "server::game_over_wait=5",
+                                      "server::half_time=" + std::to_string(spec.half_seconds),
+                                      "server::nr_extra_halfs=0",
+                                      "server::penalty_shoot_outs=false",
+                                      "server::game_logging=true",
+                                      "server::text_logging=false",
+                                      "--seed",
+                                      "7",
+                                      "--game-log",
+                                      rcg.string(),
+                                      "--result",
+                                      result.string()};
+    sim_args.insert(sim_args.end(), spec.server_args.begin(), spec.server_args.end());
+    sim = std::make_unique<Process>(sim_args, sim_log, env);
+    std::optional<int> reported;
+    wait_for_text(
+        sim_log, Clock::now() + 20s, [&](const std::string& t) { return (reported = reported_player_port(t)).has_value(); },
+        [&] { return !sim->done(); });
+    if (reported == p) port = p;
+    else sim->stop();  // taken in between (or the sim failed): another triple
+  }
+  const auto sim_alive = [&] { return !sim->done(); };
+  if (port == 0) {
+    run.sim_exit = sim->exit_code();
     run.sim_console = slurp(sim_log);
     run.failure =
-        "fullback-sim did not report its ports (exit " + std::to_string(run.sim_exit) + "):\n" + run.sim_console;
+        "fullback-sim did not start on free ports (exit " + std::to_string(run.sim_exit) + "):\n" + run.sim_console;
     return run;
   }
 
   // The first team to connect gets the left side: start the right one once the left goalie is in.
-  Team left(prog, spec.left, *port, run.dir, "l", env);
+  Team left(prog, spec.left, port, run.dir, "l", env);
   const std::string left_in = "player (" + spec.left.name + " ";
   const auto left_in_log = [&](const std::string& t) { return t.find(left_in) != std::string::npos; };
   const bool left_connected = wait_for_text(sim_log, Clock::now() + 20s, left_in_log, sim_alive);
   std::optional<Team> right;
-  if (left_connected) right.emplace(prog, spec.right, *port, run.dir, "r", env);
+  if (left_connected) right.emplace(prog, spec.right, port, run.dir, "r", env);
 
-  const bool sim_ended = left_connected && sim.wait_until(deadline);
-  if (!sim_ended) sim.stop();
-  run.sim_exit = sim.exit_code();
+  const bool sim_ended = left_connected && sim->wait_until(deadline);
+  if (!sim_ended) sim->stop();
+  run.sim_exit = sim->exit_code();
   // The players leave on time_over, a few steps before the sim ends; give them a moment.
   const auto grace = std::min(deadline, Clock::now() + 15s);
   left.wait_until(grace);

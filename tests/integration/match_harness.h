@@ -1,7 +1,9 @@
 #pragma once
-// Plays one short synch-mode match on fullback-sim with the real programs: the sim picks free
-// ports itself (port 0, read back from its console), so tests never collide, whatever else
-// runs on the machine. Everything the match writes stays in the spec's work_dir.
+// Plays one short synch-mode match on fullback-sim with the real programs (fullback-team with
+// its online coach, or built-in fullback-players). Ports: a free triple P, P+1, P+2 is probed
+// (fullback-team puts its coach on P + 2), and the sim's own "player port" line confirms it
+// bound them, else another triple is tried; so parallel tests and other users never collide.
+// Everything the match writes stays in the spec's work_dir.
 #include <chrono>
 #include <filesystem>
 #include <string>

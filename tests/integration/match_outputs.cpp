@@ -65,6 +65,30 @@ bool read_summary(std::string_view line, PlayerSummary& s) {
          field_number(line, "errors", s.errors) && field_number(line, "parse_failures", s.parse_failures);
 }
 
+/// Reads the number in `line` at `at` and moves past it.
+bool read_int_at(std::string_view line, std::size_t& at, int& v) {
+  const auto r = std::from_chars(line.data() + at, line.data() + line.size(), v);
+  if (r.ec != std::errc{}) return false;
+  at = static_cast<std::size_t>(r.ptr - line.data());
+  return true;
+}
+
+bool read_coach_summary(std::string_view line, CoachSummary& s) {
+  constexpr std::string_view kPrefix = "fullback-coach ";
+  constexpr std::string_view kAccepted = " type change(s) accepted, ", kRefused = " refused, last cycle ";
+  if (!line.starts_with(kPrefix)) return false;
+  const std::size_t colon = line.find(": ");
+  if (colon == std::string_view::npos) return false;
+  std::size_t at = colon + 2;
+  if (!read_int_at(line, at, s.accepted) || line.substr(at, kAccepted.size()) != kAccepted) return false;
+  at += kAccepted.size();
+  if (!read_int_at(line, at, s.refused) || line.substr(at, kRefused.size()) != kRefused) return false;
+  at += kRefused.size();
+  if (!read_int_at(line, at, s.last_cycle) || at != line.size()) return false;
+  s.team = std::string(line.substr(kPrefix.size(), colon - kPrefix.size()));
+  return true;
+}
+
 bool read_slot_stats(std::string_view line, SlotStats& s) {
   // [plugin] player N <slot> slot: calls=...
   constexpr std::string_view kPrefix = "[plugin] player ";
@@ -85,8 +109,12 @@ bool is_problem(std::string_view line) {
   // Sanitizer reports: the CI runs these matches under ASan + UBSan too.
   if (line.find("runtime error:") != std::string_view::npos || line.find("Sanitizer") != std::string_view::npos)
     return true;
-  if (line.starts_with("fullback-team: ")) return !line.starts_with("fullback-team: started player ");
+  if (line.starts_with("fullback-team: ")) return !line.starts_with("fullback-team: started ");
   if (line.starts_with("fullback-player ")) return true;  // warnings and errors (summaries are read first)
+  if (line.starts_with("fullback-coach")) {  // its summary is read first; "cycle N ..." tells of one type change
+    const std::size_t colon = line.find(": ");
+    return colon == std::string_view::npos || !line.substr(colon + 2).starts_with("cycle ");
+  }
   if (!line.starts_with("[plugin] ")) return false;
   return line.find(" runs role '") == std::string_view::npos;  // the role line is news, not trouble
 }
@@ -109,8 +137,10 @@ ConsoleReport read_console(std::string_view text) {
   ConsoleReport r;
   for_each_line(text, [&](std::string_view line) {
     PlayerSummary s;
+    CoachSummary cs;
     SlotStats st;
     if (read_summary(line, s)) r.summaries.push_back(std::move(s));
+    else if (read_coach_summary(line, cs)) r.coaches.push_back(std::move(cs));
     else if (read_slot_stats(line, st)) r.slots.push_back(std::move(st));
     else if (is_problem(line)) r.problems.emplace_back(line);
   });

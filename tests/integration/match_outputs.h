@@ -23,12 +23,20 @@ struct SlotStats {
   double max_ms = 0;
 };
 
+/// "fullback-coach <team>: A type change(s) accepted, R refused, last cycle C"
+struct CoachSummary {
+  std::string team;
+  int accepted = 0, refused = 0, last_cycle = 0;
+};
+
 struct ConsoleReport {
   std::vector<PlayerSummary> summaries;
+  std::vector<CoachSummary> coaches;
   std::vector<SlotStats> slots;
   /// Lines that tell of a problem: "[plugin] ..." lines other than the role and slot-statistics
-  /// ones (load errors, exceptions, overruns), fullback-player warnings and errors, fullback-team
-  /// lines other than "started player", and sanitizer reports.
+  /// ones (load errors, exceptions, overruns), fullback-player warnings and errors, fullback-coach
+  /// lines other than its summary and its per-change "cycle N ..." lines, fullback-team lines
+  /// other than "started ...", and sanitizer reports.
   std::vector<std::string> problems;
 };
 

@@ -10,6 +10,10 @@ namespace {
 TEST(ConsoleReport, ReadsSummariesSlotStatisticsAndProblems) {
   const auto c = read_console(
       "fullback-team: started player 1 (goalie), pid 12\n"
+      "fullback-team: started the coach, pid 13\n"
+      "fullback-coach Fullback: cycle 0 assignment player 9 (forward) -> type 3 accepted (ok change_player_type 9 3)\n"
+      "fullback-coach Fullback: 10 type change(s) accepted, 1 refused, last cycle 200\n"
+      "fullback-coach Fullback: no message from the server; leaving\n"
       "[plugin] player 1 runs role 'goalie' of /x/starter.toml\n"
       "fullback-player Fullback 1: cycles=210 missed=2 late=1 lost_commands=3 errors=4 parse_failures=5\n"
       "[plugin] player 1 kick slot: calls=7 exceptions=1 overruns=2 fallbacks=3 fwm_missing=4 max_ms=0.25\n"
@@ -39,11 +43,17 @@ TEST(ConsoleReport, ReadsSummariesSlotStatisticsAndProblems) {
   EXPECT_EQ(c.slots[0].fallbacks, 3);
   EXPECT_EQ(c.slots[0].fwm_missing, 4);
   EXPECT_DOUBLE_EQ(c.slots[0].max_ms, 0.25);
-  ASSERT_EQ(c.problems.size(), 4u);
-  EXPECT_NE(c.problems[0].find("threw: boom"), std::string::npos);
-  EXPECT_NE(c.problems[1].find("exit code 6"), std::string::npos);
-  EXPECT_NE(c.problems[2].find("leaving"), std::string::npos);
-  EXPECT_NE(c.problems[3].find("runtime error"), std::string::npos);
+  ASSERT_EQ(c.coaches.size(), 1u);
+  EXPECT_EQ(c.coaches[0].team, "Fullback");
+  EXPECT_EQ(c.coaches[0].accepted, 10);
+  EXPECT_EQ(c.coaches[0].refused, 1);
+  EXPECT_EQ(c.coaches[0].last_cycle, 200);
+  ASSERT_EQ(c.problems.size(), 5u);
+  EXPECT_NE(c.problems[0].find("coach Fullback: no message"), std::string::npos);
+  EXPECT_NE(c.problems[1].find("threw: boom"), std::string::npos);
+  EXPECT_NE(c.problems[2].find("exit code 6"), std::string::npos);
+  EXPECT_NE(c.problems[3].find("Fullback 4: no message"), std::string::npos);
+  EXPECT_NE(c.problems[4].find("runtime error"), std::string::npos);
 }
 
 TEST(ConsoleReport, CutSummariesAreProblemsOtherLinesAreNot) {
