@@ -98,6 +98,7 @@ ChainConfig ChainConfig::from_params(const Params& p) {
   c.shoot_max_dist = d("shoot_max_dist", 28.0, 1.0, 60.0);
   c.shoot_points = i("shoot_points", 9, 1, kMaxSamples);
   c.shoot_speed = d("shoot_speed", 3.0, 0.5, 3.0);
+  c.shoot_min_one_kick_speed = d("shoot_min_one_kick_speed", 2.0, 0.5, 3.0);
   c.last_resort_shot_margin = i("last_resort_shot_margin", 3, 0, 50);
   c.pressed_hold_clearance = d("pressed_hold_clearance", 0.3, -10.0, 5.0);
   c.opponent_dist_bonus = d("opponent_dist_bonus", 0.5, 0.0, 5.0);

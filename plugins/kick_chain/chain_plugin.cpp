@@ -28,12 +28,31 @@ class ChainKick final : public KickBehaviour {
     last_time_ = w.time();
     if (!planner_.plan(w, follow_up)) {
       restart_kicks_ = 0;
-      return kick_chain::execute(planner_.scene(), planner_.search().config(), nullptr, nullptr, w, act);
+      underway_ = Underway{};
+      return kick_chain::execute(planner_.scene(), planner_.search().config(), nullptr, w, act);
     }
     restart_kicks_ = restart_now ? 1 : (follow_up ? restart_kicks_ + 1 : 0);
     const auto& search = planner_.search();
-    const double carry = kick_chain::carry_length(search.path_to(search.best()), planner_.root().ball);
-    KickDecision d = kick_chain::execute(planner_.scene(), search.config(), &planner_.root(), search.first_action(), w, act, carry);
+    const kick_chain::ChainAction* first = search.first_action();
+    kick_chain::ExecuteHints hints;
+    hints.root = &planner_.root();
+    hints.carry_len = kick_chain::carry_length(search.path_to(search.best()), planner_.root().ball);
+    // The same kick as last cycle, whose plan needed more kicks: one kick fewer now, so that
+    // parking the ball for a faster kick does not repeat forever.
+    if (first && underway_.kicks > 1 && w.time() == underway_.time + 1 && first->kind == underway_.kind &&
+        planner_.scene().mate_unum[static_cast<std::size_t>(first->to)] == underway_.to_unum &&
+        first->target.dist(underway_.target) < 1.5)
+      hints.max_kicks = underway_.kicks - 1;
+    int kicks = 0;
+    KickDecision d = kick_chain::execute(planner_.scene(), search.config(), first, w, act, hints, &kicks);
+    underway_ = Underway{};
+    if (first && kicks > 0) {
+      underway_.time = w.time();
+      underway_.kicks = kicks;
+      underway_.kind = first->kind;
+      underway_.to_unum = planner_.scene().mate_unum[static_cast<std::size_t>(first->to)];
+      underway_.target = first->target;
+    }
     if (trace_) trace(w, d);
     return d;
   }
@@ -55,7 +74,17 @@ class ChainKick final : public KickBehaviour {
     std::fputc('\n', stderr);
   }
 
+  // The pass or shot kicked last cycle and the kicks its plan still needed then.
+  struct Underway {
+    int time = -10;
+    int kicks = 0;
+    kick_chain::ActionKind kind = kick_chain::ActionKind::Hold;
+    int to_unum = 0;
+    Vec2 target;
+  };
+
   kick_chain::ChainPlanner planner_;
+  Underway underway_;
   int last_time_ = -10;        // cycle of the last decision
   int restart_kicks_ = 0;      // consecutive decisions under the restart rules
   bool trace_ = std::getenv("FULLBACK_CHAIN_TRACE") != nullptr;  // read once, at creation

@@ -92,16 +92,17 @@ double carry_length(const ChainPath& path, Vec2 ball) {
   return len;
 }
 
-KickDecision execute(const Scene& sc, const ChainConfig& cfg, const PredictState* root, const ChainAction* a, const WorldView& w, Actions& act,
-                     double carry_len) {
+KickDecision execute(const Scene& sc, const ChainConfig& cfg, const ChainAction* a, const WorldView& w, Actions& act,
+                     const ExecuteHints& hints, int* kicks_planned) {
   const WorldState& ws = w.state();
+  if (kicks_planned) *kicks_planned = 0;
   ChainAction last_shot;
-  if (a == nullptr && root != nullptr && !sc.restart) {
+  if (a == nullptr && hints.root != nullptr && !sc.restart) {
     // Nothing is likely enough: the holder is pressed. In range, a shot (the lane the opponents
     // reach latest) beats losing the ball; elsewhere hold only when the opponents cannot get to
     // the held ball, else kick it away.
     int margin = 0;
-    last_shot = last_resort_shot(sc, cfg, *root, margin);
+    last_shot = last_resort_shot(sc, cfg, *hints.root, margin);
     if (margin > -kNever && margin >= -cfg.last_resort_shot_margin) a = &last_shot;
     else return hold(w, act, cfg.pressed_hold_clearance);
   }
@@ -112,7 +113,7 @@ KickDecision execute(const Scene& sc, const ChainConfig& cfg, const PredictState
     // that cover the run (a long run into free space kicks the ball farther ahead), so the
     // dribbler runs instead of stopping to kick every other cycle.
     skills::DribbleOptions opt;
-    const double len = std::max(carry_len, ws.ball.pos.dist(a->target));
+    const double len = std::max(hints.carry_len, ws.ball.pos.dist(a->target));
     const int cycles = static_cast<int>(std::ceil(len / std::max(cfg.dribble_speed, 0.1) - 1e-6));
     opt.dash_steps = std::clamp(cycles - 1, 1, cfg.dribble_dash_steps_max);
     const skills::DribbleResult r = skills::dribble(ws, a->target, opt, tmp);
@@ -127,8 +128,11 @@ KickDecision execute(const Scene& sc, const ChainConfig& cfg, const PredictState
     return label(Cat::Dribble, 0, "dribble", a->target, dir, speed);
   }
   CommandSet tmp;
-  const skills::KickPlan plan = skills::smart_kick(ws, a->target, a->first_speed, tmp);
+  skills::SmartKickOptions opt;
+  opt.max_kicks = std::clamp(hints.max_kicks, 1, 3);
+  const skills::KickPlan plan = skills::smart_kick(ws, a->target, a->first_speed, opt, tmp);
   if (!plan.ok) return hold(w, act);
+  if (kicks_planned) *kicks_planned = plan.kicks;
   skills::forward_body(tmp, act);
   const bool shoot = a->kind == ActionKind::Shoot;
   const int unum = shoot ? 0 : sc.mate_unum[static_cast<std::size_t>(a->to)];

@@ -27,8 +27,15 @@ ChainAction best_shot(const Scene& sc, const ChainConfig& cfg, const PredictStat
     const Vec2 target{52.5, y};
     const double dist = from.dist(target);
     const Vec2 dir = (target - from) / std::max(dist, 1e-6);
-    const int kicks = kicks_needed(sc, cfg, root, dir, cfg.shoot_speed);
-    const double speed = std::min(cfg.shoot_speed, sc.ball_speed_max);
+    // The full-speed shot (parking the ball first when one kick cannot give it) and, when that
+    // takes more kicks and is not sure, the fastest one-kick shot: no delay for a close opponent,
+    // and no endless parking when the full speed is just out of one kick's reach.
+    const int full_kicks = kicks_needed(sc, cfg, root, dir, cfg.shoot_speed);
+    const double one_speed = one_kick_speed(sc, cfg, root, dir);
+    for (int variant = 0; variant < 2; ++variant) {
+    const int kicks = variant == 0 ? full_kicks : 1;
+    const double speed = variant == 0 ? std::min(cfg.shoot_speed, sc.ball_speed_max) : one_speed;
+    if (variant == 1 && (full_kicks == 1 || one_speed < cfg.shoot_min_one_kick_speed || best.success >= 0.999)) break;
     const int steps = skills::ball_steps_to_travel(speed, dist, sc.ball_decay);
     if (steps < 1 || steps > kMaxSteps) continue;
     fill_kick_path(sc, from, dir * speed, steps, path);
@@ -46,6 +53,7 @@ ChainAction best_shot(const Scene& sc, const ChainConfig& cfg, const PredictStat
       best.steps = kicks - 1 + steps;
       best.success = success;
       best.final = true;
+    }
     }
   }
   return best;

@@ -1,10 +1,13 @@
 // Executing the chosen action: restart rules (no second touch after a dash), dribble pace.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <variant>
 
 #include <fullback/kick_chain/execute.h>
+#include <fullback/sdk/geom/angle.h>
 #include <fullback/sdk/skills/dribble.h>
+#include <fullback/sdk/skills/physics.h>
 
 #include "chain_test_util.h"
 
@@ -134,6 +137,46 @@ TEST(ChainExecution, PressedFarFromGoalClearsWhenHoldingWouldLoseTheBall) {
   const auto lax = testkit::run_decision(plugin(), chain_test::params("pressed_hold_clearance = -10.0"), s);
   ASSERT_TRUE(lax.kick);
   EXPECT_EQ(lax.kick->category, Cat::Hold) << lax.kick->label();
+}
+
+}  // namespace
+
+namespace {
+
+// Ball velocity right after kick k on the scenario's state (noise-free).
+Vec2 ball_vel_after(const Scenario& s, const Kick& k) {
+  const WorldState& ws = s.state();
+  const ServerParams& sp = ws.params->server;
+  const PlayerType& type = ws.params->type(ws.self.type_id);
+  const double rate = skills::kick_power_rate(sp, type, skills::to_body_frame(ws.ball.pos, ws.self.pos, ws.self.body));
+  return skills::ball_velocity_after_kick(sp, ws.ball.vel, Vec2::polar(k.power * rate, ws.self.body + k.dir));
+}
+
+TEST(ChainExecution, AShotUnderWayKicksOneKickFewerEachCycle) {
+  // Free shot, but the full speed needs parking kicks first (three here). Deciding the same shot
+  // again in the next cycles (the ball did not end where the plan wanted: here, not at all) must
+  // not park it forever: one kick fewer each cycle, the third kick goes at the goal.
+  const auto at = [](int t) { return Scenario{}.time(t).self(9, {40, 3}, 90.0).ball({40.2, 3.6}).opponent(1, {52, -3}, true); };
+  const auto ball_dir_error = [&](const testkit::Decision& d) {
+    const Kick* k = std::get_if<Kick>(&d.commands.body);
+    if (!k || !d.kick) return 999.0;
+    const Vec2 to_target = d.kick->target - at(0).state().ball.pos;
+    return std::fabs(normalize_deg(ball_vel_after(at(0), *k).dir_deg() - to_target.dir_deg()));
+  };
+  testkit::TestContext ctx;
+  auto obj = testkit::create_plugin(plugin(), chain_test::params(), ctx);
+  const auto first = testkit::decide_once(*obj, at(300));
+  ASSERT_TRUE(first.kick);
+  ASSERT_EQ(first.kick->category, Cat::Shoot) << first.kick->label();
+  ASSERT_GT(ball_dir_error(first), 10.0) << "the first kick parks the ball";
+  const auto second = testkit::decide_once(*obj, at(301));
+  const auto third = testkit::decide_once(*obj, at(302));
+  ASSERT_TRUE(second.kick && third.kick);
+  EXPECT_EQ(third.kick->category, Cat::Shoot) << third.kick->label();
+  EXPECT_LT(ball_dir_error(third), 5.0) << "the last kick of the plan sends the ball at the goal";
+  // A fresh plugin (nothing under way) parks it again.
+  auto fresh = testkit::create_plugin(plugin(), chain_test::params(), ctx);
+  EXPECT_GT(ball_dir_error(testkit::decide_once(*fresh, at(302))), 10.0);
 }
 
 }  // namespace

@@ -165,3 +165,32 @@ TEST(ChainScenario, WingerCrossesToTheFreeTeammateInFrontOfGoal) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ChainScenario, OpponentBesideTheShooterOneKickShotInsteadOfParkingTheBall) {
+  // The full-speed shot needs a parking kick first, which the opponent at the shooter's side
+  // would use; the fastest one kick scores before anyone gets there.
+  const auto s = fullback::testkit::Scenario{}
+                     .self(9, {41, -2}, 0.0)
+                     .ball({41.6, -2})
+                     .opponent(1, {51.8, 1.5}, true)
+                     .opponent(4, {41.9, -0.9})
+                     .opponent(5, {47, 9});
+  const auto d = fullback::testkit::run_decision(plugin(), chain_test::params(), s);
+  ASSERT_TRUE(d.kick);
+  EXPECT_EQ(d.kick->category, Cat::Shoot) << d.kick->label() << " / " << chain_of(s);
+  EXPECT_LT(d.kick->first_kick_speed, 2.99) << d.kick->label();
+  EXPECT_GE(d.kick->first_kick_speed, 2.0) << d.kick->label();
+  // The chain's own shot (not the pressed last resort) is the one-kick variant.
+  kick_chain::ChainPlanner planner(chain_test::config());
+  ASSERT_TRUE(planner.plan(s.view()));
+  const auto shot = kick_chain::best_shot(planner.scene(), chain_test::config(), planner.root(), true);
+  EXPECT_GE(shot.success, chain_test::config().min_success);
+  EXPECT_EQ(shot.kicks, 1);
+  const auto full_cfg = chain_test::config("shoot_min_one_kick_speed = 3.0");
+  EXPECT_LT(kick_chain::best_shot(planner.scene(), full_cfg, planner.root(), true).success, full_cfg.min_success)
+      << "the parked full-speed shot is blocked";
+}
+
+}  // namespace

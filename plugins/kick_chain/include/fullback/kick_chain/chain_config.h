@@ -70,6 +70,7 @@ struct ChainConfig {
   double shoot_max_dist = 28.0;
   int shoot_points = 9;
   double shoot_speed = 3.0;
+  double shoot_min_one_kick_speed = 2.0;  ///< a one-kick shot is also tried when at least this fast
   int last_resort_shot_margin = 3;    ///< pressed, nothing likely: shoot if no opponent is this many cycles early
   double pressed_hold_clearance = 0.3;  ///< pressed, no shot: hold only with this clearance (m), else clear
   // Intercept model.
@@ -123,6 +124,7 @@ inline constexpr std::array kChainParamSpecs{
     ParamSpec{"shoot_max_dist", "double", "28.0", "no shots from farther, m"},
     ParamSpec{"shoot_points", "int", "9", "points sampled across the goal mouth, 1..12"},
     ParamSpec{"shoot_speed", "double", "3.0", "first speed of a shot (capped by what the kicks reach)"},
+    ParamSpec{"shoot_min_one_kick_speed", "double", "2.0", "when the full-speed shot needs more kicks, a one-kick shot at least this fast is tried too"},
     ParamSpec{"last_resort_shot_margin", "int", "3", "pressed holder, nothing likely: shoot unless an opponent gets to the shot this many cycles before it scores"},
     ParamSpec{"pressed_hold_clearance", "double", "0.3", "pressed holder, no shot: hold only when the held ball stays this far (m) beyond the opponents' reach, else clear"},
     ParamSpec{"opponent_dist_bonus", "double", "0.5", "opponents reach this much beyond their kickable area, m"},

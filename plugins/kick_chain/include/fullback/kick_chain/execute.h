@@ -13,12 +13,18 @@ namespace fullback::kick_chain {
 /// 40 degrees) the first one's direction; 0 when the path does not start with a dribble.
 double carry_length(const ChainPath& path, Vec2 ball);
 
+/// What the plugin knows beyond the chosen action.
+struct ExecuteHints {
+  const PredictState* root = nullptr;  ///< the search's root state (nullptr: no search ran)
+  double carry_len = 0.0;              ///< a dribble's run (carry_length), 0: its own length
+  int max_kicks = 3;                   ///< smart kick budget: fewer when a multi-kick plan is under way
+};
+
 /// Executes `a` on the real world and returns its label. `a` nullptr: nothing was likely enough
-/// (the holder is pressed); with the search's `root` state: a last-resort shot in range, else
-/// hold when the held ball stays clear of the opponents, else clear (without `root`: hold).
-/// `carry_len`: for a dribble, how far the chain keeps dribbling that way (0: the action's own length).
-/// Falls back to hold, then to a clearing kick away from opponents, when a skill finds no plan.
-KickDecision execute(const Scene& sc, const ChainConfig& cfg, const PredictState* root, const ChainAction* a, const WorldView& w, Actions& act,
-                     double carry_len = 0.0);
+/// (the holder is pressed); with a root state: a last-resort shot in range, else hold when the
+/// held ball stays clear of the opponents, else clear (without one: hold). `kicks_planned` gets
+/// the smart kick's plan length for passes and shots (0 otherwise).
+KickDecision execute(const Scene& sc, const ChainConfig& cfg, const ChainAction* a, const WorldView& w, Actions& act,
+                     const ExecuteHints& hints = {}, int* kicks_planned = nullptr);
 
 }  // namespace fullback::kick_chain
