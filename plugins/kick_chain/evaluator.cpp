@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <fullback/kick_chain/generators.h>
+#include <fullback/kick_chain/reach_model.h>
 
 namespace fullback::kick_chain {
 
@@ -20,14 +21,14 @@ double evaluate(const Scene& sc, const ChainConfig& cfg, const PredictState& s, 
   if (ball.x <= -52.5 + 1.0 && std::fabs(ball.y) < sc.goal_half_width + 1.0) return w.own_goal;
   if (std::fabs(ball.x) > 52.5 || std::fabs(ball.y) > 34.0) return w.out_of_pitch;
   const Vec2 goal{52.5, 0.0};
-  const double goal_dist = ball.dist(goal);
+  const double goal_dist = fast_dist(ball, goal);
   double v = w.ball_x * ball.x + w.goal_dist * std::max(0.0, w.goal_dist_ref - goal_dist);
   if (goal_dist < w.shoot_possible_dist && w.shoot_possible != 0.0)
     v += w.shoot_possible * best_shot(sc, cfg, s, path.length == 0).success;
   if (w.pressure != 0.0) {
     const double r = w.pressure_radius;
     for (int i = 0; i < sc.opp_count; ++i) {
-      const double d = s.opps[static_cast<std::size_t>(i)].dist(ball);
+      const double d = fast_dist(s.opps[static_cast<std::size_t>(i)], ball);
       if (d < r) v -= w.pressure * (1.0 - d / r);
     }
   }

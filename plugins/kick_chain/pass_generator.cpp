@@ -17,13 +17,14 @@ struct PassContext {
   const PredictState& s;
   bool root;
   Vec2 from;
+  int margin;  ///< min_margin(cfg), once per generator call (it takes a logarithm)
 };
 
 // Checks one pass and pushes it when it is likely enough. `first_speed` is the ball's speed
 // after the last kick; the receiver meets the ball at `target`.
 void try_pass(const PassContext& c, ActionKind kind, int mate, Vec2 target, double first_speed, double end_speed_max,
               ActionBuffer& out) {
-  const double dist = c.from.dist(target);
+  const double dist = fast_dist(c.from, target);
   if (dist < c.cfg.pass_min_dist || dist > c.cfg.pass_max_dist || !in_pitch(target, 0.5)) return;
   first_speed = std::min(first_speed, c.sc.ball_speed_max);
   const int ball_steps = skills::ball_steps_to_travel(first_speed, dist, c.sc.ball_decay);
@@ -38,7 +39,7 @@ void try_pass(const PassContext& c, ActionKind kind, int mate, Vec2 target, doub
   BallPath path;
   fill_kick_path(c.sc, c.from, dir * first_speed, ball_steps, path);
   const int arrive = std::max(ball_steps, recv);
-  const int opp = opponents_reach(c.sc, c.cfg, c.s, path, delay, true, arrive + min_margin(c.cfg) - 1);
+  const int opp = opponents_reach(c.sc, c.cfg, c.s, path, delay, true, arrive + c.margin - 1);
   const double success = success_from_margin(opp - arrive, c.cfg.risk_steepness);
   if (success < c.cfg.min_success || success <= 0.0) return;
   ChainAction a;
@@ -57,7 +58,7 @@ void try_pass(const PassContext& c, ActionKind kind, int mate, Vec2 target, doub
 // First speed that brings the ball to `target` when the receiver gets there (never faster than
 // what he can control, nor slower than needed to arrive at all).
 double timed_speed(const PassContext& c, int mate, Vec2 target, double end_speed_max) {
-  const double dist = c.from.dist(target);
+  const double dist = fast_dist(c.from, target);
   const int recv = std::max(1, mate_reach_steps(c.sc, c.cfg, c.s, mate, target));
   const double timed = skills::first_speed_for_distance(dist, recv, c.sc.ball_decay);
   const double controllable = skills::first_speed_for_end_speed(dist, end_speed_max, c.sc.ball_decay);
@@ -73,13 +74,13 @@ void generate_passes(const Scene& sc, const ChainConfig& cfg, const PredictState
   const bool lead = depth <= cfg.lead_pass_max_depth;
   const bool through = depth <= cfg.through_pass_max_depth;
   if (!direct && !lead && !through) return;
-  const PassContext c{sc, cfg, s, depth == 1, s.ball};
+  const PassContext c{sc, cfg, s, depth == 1, s.ball, min_margin(cfg)};
   for (int m = 0; m < sc.mate_count; ++m) {
     const auto um = static_cast<std::size_t>(m);
     if (m == s.holder || !sc.mate_usable[um]) continue;
     const Vec2 mp = s.mates[um];
     if (!onside(s, mp)) continue;
-    const double dist = c.from.dist(mp);
+    const double dist = fast_dist(c.from, mp);
     if (dist > cfg.pass_max_dist + 10.0) continue;
     if (direct) {
       for (double end : cfg.pass_end_speeds) {
@@ -108,7 +109,7 @@ void generate_passes(const Scene& sc, const ChainConfig& cfg, const PredictState
 void generate_crosses(const Scene& sc, const ChainConfig& cfg, const PredictState& s, int depth, ActionBuffer& out) {
   if (depth > cfg.cross_max_depth) return;
   if (s.ball.x < cfg.cross_min_x || std::fabs(s.ball.y) < cfg.cross_min_abs_y) return;
-  const PassContext c{sc, cfg, s, depth == 1, s.ball};
+  const PassContext c{sc, cfg, s, depth == 1, s.ball, min_margin(cfg)};
   const Vec2 goal{52.5, 0.0};
   for (int m = 0; m < sc.mate_count; ++m) {
     const auto um = static_cast<std::size_t>(m);
@@ -117,7 +118,7 @@ void generate_crosses(const Scene& sc, const ChainConfig& cfg, const PredictStat
     if (mp.x < 36.0 || std::fabs(mp.y) > 14.0 || !onside(s, mp)) continue;
     const Vec2 ahead = mp + (goal - mp).with_length(2.0);
     for (const Vec2 t : {mp, ahead}) {
-      const double first = skills::first_speed_for_end_speed(c.from.dist(t), cfg.cross_end_speed_max, sc.ball_decay);
+      const double first = skills::first_speed_for_end_speed(fast_dist(c.from, t), cfg.cross_end_speed_max, sc.ball_decay);
       try_pass(c, ActionKind::Cross, m, t, first, cfg.cross_end_speed_max, out);
     }
   }

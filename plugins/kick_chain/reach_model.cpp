@@ -20,7 +20,7 @@ void fill_kick_path(const Scene& sc, Vec2 start, Vec2 first_vel, int steps, Ball
 }
 
 void fill_carry_path(Vec2 start, Vec2 end, double speed, BallPath& out) {
-  const double len = start.dist(end);
+  const double len = fast_dist(start, end);
   const int steps = std::clamp(static_cast<int>(std::ceil(len / std::max(speed, 1e-3))), 1, kMaxSteps);
   out.steps = steps;
   const Vec2 step = (end - start) / steps;
@@ -38,7 +38,7 @@ int steps_to_cover(const Scene& sc, int type, double dist, int turn_steps) {
 
 int mate_reach_steps(const Scene& sc, const ChainConfig& cfg, const PredictState& s, int mate, Vec2 p) {
   const int t = sc.mate_type[static_cast<std::size_t>(mate)];
-  const double d = s.mates[static_cast<std::size_t>(mate)].dist(p) - (sc.kickable[static_cast<std::size_t>(t)] - 0.2);
+  const double d = fast_dist(s.mates[static_cast<std::size_t>(mate)], p) - (sc.kickable[static_cast<std::size_t>(t)] - 0.2);
   if (d <= 0.0) return 0;
   return steps_to_cover(sc, t, d, d > 1.0 ? cfg.receiver_turn_steps : 0);
 }
@@ -68,24 +68,30 @@ int opponents_reach(const Scene& sc, const ChainConfig& cfg, const PredictState&
     // Too far from the whole path even at the last cycle of interest: skip the per-cycle test.
     const int horizon = std::min(std::max(best - 1, 0), path.steps);
     const int last_budget = std::clamp(horizon + delay - turn, 0, kMaxSteps);
-    const double seg_dist = seg.dist(q);
-    if (seg_dist - catch_control <= reach[static_cast<std::size_t>(last_budget)]) {
-      if (delay > 0 && q.dist(start) - control <= reach[static_cast<std::size_t>(std::clamp(delay - turn, 0, kMaxSteps))]) {
-        return 0;
-      }
+    const double seg_reach = reach[static_cast<std::size_t>(last_budget)] + catch_control;
+    if (q.dist2(seg.closest_point(q)) <= seg_reach * seg_reach) {
+      // Squared distances in the per-cycle test: no square root (hypot) per ball position.
+      const double r0 = reach[static_cast<std::size_t>(std::clamp(delay - turn, 0, kMaxSteps))] + control;
+      if (delay > 0 && q.dist2(start) <= r0 * r0) return 0;
       for (int n = 1; n <= horizon; ++n) {
         const Vec2 b = path.pos[static_cast<std::size_t>(n)];
         const double c = (catcher && in_their_penalty_area(b)) ? catch_control : control;
         const int budget = std::clamp(n + delay - turn, 0, kMaxSteps);
-        if (q.dist(b) - c <= reach[static_cast<std::size_t>(budget)]) {
+        const double r = reach[static_cast<std::size_t>(budget)] + c;
+        if (q.dist2(b) <= r * r) {
           best = n;
           break;
         }
       }
     }
     if (include_end && best > path.steps) {
-      const int k = steps_to_cover(sc, t, q.dist(end) - control, turn);
-      if (k < kNever) best = std::min(best, std::max(k - delay, path.steps));
+      // Only an opponent that beats the current best matters: skip the square root otherwise.
+      const int useful = std::clamp(std::min(best, kNever / 2) + delay - 1 - turn, 0, kMaxSteps - turn);
+      const double end_reach = reach[static_cast<std::size_t>(std::max(useful, 0))] + control;
+      if (q.dist2(end) <= end_reach * end_reach) {
+        const int k = steps_to_cover(sc, t, fast_dist(q, end) - control, turn);
+        if (k < kNever) best = std::min(best, std::max(k - delay, path.steps));
+      }
     }
     if (best <= give_up) return best;
   }

@@ -106,7 +106,7 @@ void apply_action(const Scene& sc, const ChainConfig& cfg, const PredictState& s
   // shift towards it; all stop at their reach: the action was judged to beat them, so they
   // arrive as pressure, not with the ball.
   std::array<double, kMaxOpps> dist{};
-  for (int i = 0; i < sc.opp_count; ++i) dist[static_cast<std::size_t>(i)] = s.opps[static_cast<std::size_t>(i)].dist(out.ball);
+  for (int i = 0; i < sc.opp_count; ++i) dist[static_cast<std::size_t>(i)] = fast_dist(s.opps[static_cast<std::size_t>(i)], out.ball);
   const int budget = std::clamp(a.steps - cfg.opponent_turn_steps, 0, kMaxSteps);
   for (int i = 0; i < sc.opp_count; ++i) {
     const auto ui = static_cast<std::size_t>(i);

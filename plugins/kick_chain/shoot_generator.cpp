@@ -15,7 +15,7 @@ ChainAction best_shot(const Scene& sc, const ChainConfig& cfg, const PredictStat
   best.success = 0.0;
   const Vec2 from = s.ball;
   const Vec2 goal{52.5, 0.0};
-  if (from.dist(goal) > cfg.shoot_max_dist || from.x > 52.5) return best;
+  if (fast_dist(from, goal) > cfg.shoot_max_dist || from.x > 52.5) return best;
   const double margin = 0.7;  // stay inside the posts (ball size, kick noise)
   const double half = std::max(sc.goal_half_width - margin, 0.0);
   const int n = cfg.shoot_points;
@@ -25,7 +25,7 @@ ChainAction best_shot(const Scene& sc, const ChainConfig& cfg, const PredictStat
   for (int k = 0; k < n; ++k) {
     const double y = n == 1 ? 0.0 : -half + 2.0 * half * k / (n - 1);
     const Vec2 target{52.5, y};
-    const double dist = from.dist(target);
+    const double dist = fast_dist(from, target);
     const Vec2 dir = (target - from) / std::max(dist, 1e-6);
     // The full-speed shot (parking the ball first when one kick cannot give it) and, when that
     // takes more kicks and is not sure, the fastest one-kick shot: no delay for a close opponent,
@@ -65,13 +65,13 @@ ChainAction last_resort_shot(const Scene& sc, const ChainConfig& cfg, const Pred
   best.success = 0.0;
   margin = -kNever;
   const Vec2 from = s.ball;
-  if (from.dist(Vec2{52.5, 0.0}) > cfg.shoot_max_dist || from.x > 52.5) return best;
+  if (fast_dist(from, Vec2{52.5, 0.0}) > cfg.shoot_max_dist || from.x > 52.5) return best;
   const double half = std::max(sc.goal_half_width - 0.7, 0.0);
   const int n = cfg.shoot_points;
   BallPath path;
   for (int k = 0; k < n; ++k) {
     const Vec2 target{52.5, n == 1 ? 0.0 : -half + 2.0 * half * k / (n - 1)};
-    const double dist = from.dist(target);
+    const double dist = fast_dist(from, target);
     const Vec2 dir = (target - from) / std::max(dist, 1e-6);
     const double speed = one_kick_speed(sc, cfg, true, dir);
     if (speed < 1.0) continue;

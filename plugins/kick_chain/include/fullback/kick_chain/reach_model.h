@@ -3,6 +3,7 @@
 // (per player type, from the scene's reach tables) and the first cycle any opponent can touch a
 // ball moving along a path. Pure functions; nothing is cached between calls.
 #include <array>
+#include <cmath>
 
 #include <fullback/kick_chain/chain_config.h>
 #include <fullback/kick_chain/chain_types.h>
@@ -10,6 +11,12 @@
 namespace fullback::kick_chain {
 
 inline constexpr int kNever = 1000;  ///< "no opponent gets there"
+
+/// Distance by a plain square root: Vec2::dist's std::hypot (overflow-safe, slow) took a third
+/// of the search time, and pitch coordinates never overflow.
+inline double fast_dist(Vec2 a, Vec2 b) { return std::sqrt(a.dist2(b)); }
+
+
 
 /// Ball (or dribbler) positions at cycles 0..steps after the (last) kick.
 struct BallPath {
