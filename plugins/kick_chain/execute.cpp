@@ -40,14 +40,21 @@ Vec2 kick_effect(const WorldState& ws, const Kick& k) {
   return skills::ball_velocity_after_kick(sp, vel, accel);
 }
 
-// Away from the nearest opponents, forward, as hard as one kick goes.
+// Away from the nearest opponents, forward, in one kick: as hard as it goes in our half; in
+// theirs so that the ball stops about there, in play (a full-power kick there ran over their
+// goal line: a goal kick for them).
 KickDecision clear_ball(const WorldView& w, Actions& act) {
   const Vec2 ball = w.ball().pos;
+  const double decay = w.server_params().ball_decay;
+  const double reach = 25.0;
+  const double speed = ball.x < 0.0 ? w.server_params().ball_speed_max
+                                    : std::min(w.server_params().ball_speed_max,
+                                               skills::first_speed_for_end_speed(reach, 0.8, decay));
   double best_score = -1e9;
   Vec2 best{52.5, ball.y};
   for (int k = -4; k <= 4; ++k) {
-    const Vec2 t = ball + Vec2::polar(25.0, k * 20.0);
-    if (std::fabs(t.y) > 32.0) continue;
+    const Vec2 t = ball + Vec2::polar(reach, k * 20.0);
+    if (std::fabs(t.y) > 32.0 || (ball.x >= 0.0 && t.x > 50.0)) continue;
     double nearest = 1e9;
     for (const PlayerInfo& o : w.opponents()) {
       const Segment2 seg{ball, t};
@@ -59,9 +66,9 @@ KickDecision clear_ball(const WorldView& w, Actions& act) {
   CommandSet tmp;
   skills::SmartKickOptions opt;
   opt.max_kicks = 1;
-  skills::smart_kick(w.state(), best, w.server_params().ball_speed_max, opt, tmp);
+  skills::smart_kick(w.state(), best, speed, opt, tmp);
   skills::forward_body(tmp, act);
-  return label(Cat::Clear, 0, "clear", best, (best - ball).dir_deg(), w.server_params().ball_speed_max);
+  return label(Cat::Clear, 0, "clear", best, (best - ball).dir_deg(), speed);
 }
 
 KickDecision hold(const WorldView& w, Actions& act, double min_clearance = -1e9) {
@@ -96,15 +103,26 @@ KickDecision execute(const Scene& sc, const ChainConfig& cfg, const ChainAction*
                      const ExecuteHints& hints, int* kicks_planned) {
   const WorldState& ws = w.state();
   if (kicks_planned) *kicks_planned = 0;
-  ChainAction last_shot;
+  ChainAction last_shot, last_pass;
   if (a == nullptr && hints.root != nullptr && !sc.restart) {
     // Nothing is likely enough: the holder is pressed. In range, a shot (the lane the opponents
     // reach latest) beats losing the ball; elsewhere hold only when the opponents cannot get to
     // the held ball, else kick it away.
     int margin = 0;
     last_shot = last_resort_shot(sc, cfg, *hints.root, margin);
-    if (margin > -kNever && margin >= -cfg.last_resort_shot_margin) a = &last_shot;
-    else return hold(w, act, cfg.pressed_hold_clearance);
+    if (margin > -kNever && margin >= -cfg.last_resort_shot_margin) {
+      a = &last_shot;
+    } else {
+      // Out of range: the teammate most likely to get a quick pass, when not hopeless, rather
+      // than a blind clearing kick (away from our goal only: there the clearance is safer).
+      last_pass = last_resort_pass(sc, cfg, *hints.root, margin);
+      const bool hold_ok = skills::plan_hold_ball(ws).clearance >= cfg.pressed_hold_clearance;
+      if (!hold_ok && ws.ball.pos.x >= cfg.last_resort_pass_min_x && margin > -kNever &&
+          margin >= -cfg.last_resort_pass_margin)
+        a = &last_pass;
+      else
+        return hold(w, act, cfg.pressed_hold_clearance);
+    }
   }
   if (a == nullptr || a->kind == ActionKind::Hold) return hold(w, act);
   if (a->kind == ActionKind::Dribble) {

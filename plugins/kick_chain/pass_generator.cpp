@@ -106,6 +106,45 @@ void generate_passes(const Scene& sc, const ChainConfig& cfg, const PredictState
   }
 }
 
+ChainAction last_resort_pass(const Scene& sc, const ChainConfig& cfg, const PredictState& s, int& margin) {
+  ChainAction best;
+  best.kind = ActionKind::DirectPass;
+  best.success = 0.0;
+  margin = -kNever;
+  const Vec2 from = s.ball;
+  BallPath path;
+  for (int m = 0; m < sc.mate_count; ++m) {
+    const auto um = static_cast<std::size_t>(m);
+    if (m == s.holder || !sc.mate_usable[um]) continue;
+    const Vec2 mp = s.mates[um];
+    if (!onside(s, mp)) continue;
+    const double dist = fast_dist(from, mp);
+    if (dist < cfg.pass_min_dist || dist > cfg.pass_max_dist || !in_pitch(mp, 0.5)) continue;
+    const Vec2 dir = (mp - from) / dist;
+    const double one = one_kick_speed(sc, cfg, true, dir);
+    const double speed = std::min(skills::first_speed_for_end_speed(dist, cfg.pass_end_speeds.v[0], sc.ball_decay), one);
+    if (speed < 0.5) continue;
+    const int steps = skills::ball_steps_to_travel(speed, dist, sc.ball_decay);
+    if (steps < 1 || steps > kMaxSteps) continue;
+    fill_kick_path(sc, from, dir * speed, steps, path);
+    const int arrive = std::max(steps, mate_reach_steps(sc, cfg, s, m, mp));
+    const int mg = opponents_reach(sc, cfg, s, path, 0, true) - arrive;
+    // Ties go forward.
+    if (mg > margin || (mg == margin && mp.x > best.target.x)) {
+      margin = mg;
+      best.from = static_cast<std::int8_t>(s.holder);
+      best.to = static_cast<std::int8_t>(m);
+      best.target = mp;
+      best.first_speed = speed;
+      best.first_dir = dir.dir_deg();
+      best.kicks = 1;
+      best.steps = arrive;
+      best.success = success_from_margin(mg, cfg.risk_steepness);
+    }
+  }
+  return best;
+}
+
 void generate_crosses(const Scene& sc, const ChainConfig& cfg, const PredictState& s, int depth, ActionBuffer& out) {
   if (depth > cfg.cross_max_depth) return;
   if (s.ball.x < cfg.cross_min_x || std::fabs(s.ball.y) < cfg.cross_min_abs_y) return;

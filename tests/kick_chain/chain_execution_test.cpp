@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <variant>
 
 #include <fullback/kick_chain/execute.h>
+#include <fullback/kick_chain/generators.h>
 #include <fullback/sdk/geom/angle.h>
 #include <fullback/sdk/skills/dribble.h>
 #include <fullback/sdk/skills/physics.h>
@@ -177,6 +179,51 @@ TEST(ChainExecution, AShotUnderWayKicksOneKickFewerEachCycle) {
   // A fresh plugin (nothing under way) parks it again.
   auto fresh = testkit::create_plugin(plugin(), chain_test::params(), ctx);
   EXPECT_GT(ball_dir_error(testkit::decide_once(*fresh, at(302))), 10.0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ChainExecution, PressedOnTheirWingWithNobodyToPassToClearsIntoPlayNotOverTheGoalLine) {
+  // Out of shooting range, nobody to pass to, the held ball would be lost: the clearing kick
+  // stays in play (before, a full-power kick forward ran over their goal line: their goal kick).
+  const auto s = pressed_at({42, 26});
+  const auto d = testkit::run_decision(plugin(), chain_test::params(), s);
+  ASSERT_TRUE(d.kick);
+  ASSERT_EQ(d.kick->category, Cat::Clear) << d.kick->label();
+  EXPECT_LE(d.kick->target.x, 50.0) << d.kick->label();
+  EXPECT_LT(d.kick->first_kick_speed, 2.9) << d.kick->label();
+}
+
+TEST(ChainExecution, PressedInMidfieldPassesToTheLikeliestTeammateRatherThanClearing) {
+  // Every planned action is too risky (opponents on the ball, the only teammate's marker close
+  // enough; lead passes off to keep the scene small), but a quick one-kick pass gets to the
+  // teammate about when his marker does: better than a blind clearing kick.
+  const std::string cfg_text = "lead_pass_max_depth = 0\nthrough_pass_max_depth = 0\npressed_hold_clearance = 5.0";
+  const auto s = Scenario{}
+                     .self(6, {5, 0}, 0.0)
+                     .ball({5.6, 0})
+                     .opponent(1, {51.5, 0}, true)
+                     .opponent(9, {6.9, 0.5})
+                     .opponent(8, {4.0, -1.4})
+                     .teammate(10, {-2, 8})
+                     .opponent(7, {-5.5, 12.5});
+  const auto cfg = chain_test::config(cfg_text);
+  kick_chain::ChainPlanner planner(cfg);
+  ASSERT_TRUE(planner.plan(s.view()));
+  ASSERT_EQ(planner.search().first_action(), nullptr) << chain_test::describe(planner.search());
+  int margin = 0;
+  const auto pass = kick_chain::last_resort_pass(planner.scene(), cfg, planner.root(), margin);
+  ASSERT_GE(margin, -cfg.last_resort_pass_margin) << "the scene needs a nearly possible pass";
+  EXPECT_EQ(planner.scene().mate_unum[static_cast<std::size_t>(pass.to)], 10);
+  const auto d = testkit::run_decision(plugin(), chain_test::params(cfg_text), s);
+  ASSERT_TRUE(d.kick);
+  EXPECT_EQ(d.kick->category, Cat::Pass) << d.kick->label();
+  EXPECT_EQ(d.kick->target_unum, 10) << d.kick->label();
+  const auto strict = testkit::run_decision(plugin(), chain_test::params(cfg_text + "\nlast_resort_pass_min_x = 50.0"), s);
+  ASSERT_TRUE(strict.kick);
+  EXPECT_EQ(strict.kick->category, Cat::Clear) << strict.kick->label();
 }
 
 }  // namespace

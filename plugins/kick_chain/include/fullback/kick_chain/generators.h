@@ -46,6 +46,11 @@ ChainAction best_shot(const Scene& sc, const ChainConfig& cfg, const PredictStat
 /// possible. `margin` gets that step margin; success 0 when out of range.
 ChainAction last_resort_shot(const Scene& sc, const ChainConfig& cfg, const PredictState& s, int& margin);
 
+/// The one-kick direct pass (from the root) to the usable, onside teammate his nearest opponent
+/// reaches latest relative to him, even when first; `margin` gets that step margin (-kNever:
+/// nobody to pass to). What a pressed holder plays instead of a blind clearing kick.
+ChainAction last_resort_pass(const Scene& sc, const ChainConfig& cfg, const PredictState& s, int& margin);
+
 /// All generators, each gated by its max depth.
 void generate_all(const Scene& sc, const ChainConfig& cfg, const PredictState& s, int depth, ActionBuffer& out);
 
