@@ -185,17 +185,6 @@ TEST(ChainExecution, AShotUnderWayKicksOneKickFewerEachCycle) {
 
 namespace {
 
-TEST(ChainExecution, PressedOnTheirWingWithNobodyToPassToClearsIntoPlayNotOverTheGoalLine) {
-  // Out of shooting range, nobody to pass to, the held ball would be lost: the clearing kick
-  // stays in play (before, a full-power kick forward ran over their goal line: their goal kick).
-  const auto s = pressed_at({42, 26});
-  const auto d = testkit::run_decision(plugin(), chain_test::params(), s);
-  ASSERT_TRUE(d.kick);
-  ASSERT_EQ(d.kick->category, Cat::Clear) << d.kick->label();
-  EXPECT_LE(d.kick->target.x, 50.0) << d.kick->label();
-  EXPECT_LT(d.kick->first_kick_speed, 2.9) << d.kick->label();
-}
-
 TEST(ChainExecution, PressedInMidfieldPassesToTheLikeliestTeammateRatherThanClearing) {
   // Every planned action is too risky (opponents on the ball, the only teammate's marker close
   // enough; lead passes off to keep the scene small), but a quick one-kick pass gets to the
