@@ -40,13 +40,17 @@ Vec2 kick_effect(const WorldState& ws, const Kick& k) {
   return skills::ball_velocity_after_kick(sp, vel, accel);
 }
 
-// Away from the nearest opponents, forward, as hard as one kick goes.
+// Away from the nearest opponents, forward, as hard as one kick goes. (A softer clearance in
+// their half, stopping in play, lost more balls to their deep defence: 1.4 against 3.0 goals a
+// match over 10 matches.)
 KickDecision clear_ball(const WorldView& w, Actions& act) {
   const Vec2 ball = w.ball().pos;
+  const double reach = 25.0;
+  const double speed = w.server_params().ball_speed_max;
   double best_score = -1e9;
   Vec2 best{52.5, ball.y};
   for (int k = -4; k <= 4; ++k) {
-    const Vec2 t = ball + Vec2::polar(25.0, k * 20.0);
+    const Vec2 t = ball + Vec2::polar(reach, k * 20.0);
     if (std::fabs(t.y) > 32.0) continue;
     double nearest = 1e9;
     for (const PlayerInfo& o : w.opponents()) {
@@ -59,9 +63,9 @@ KickDecision clear_ball(const WorldView& w, Actions& act) {
   CommandSet tmp;
   skills::SmartKickOptions opt;
   opt.max_kicks = 1;
-  skills::smart_kick(w.state(), best, w.server_params().ball_speed_max, opt, tmp);
+  skills::smart_kick(w.state(), best, speed, opt, tmp);
   skills::forward_body(tmp, act);
-  return label(Cat::Clear, 0, "clear", best, (best - ball).dir_deg(), w.server_params().ball_speed_max);
+  return label(Cat::Clear, 0, "clear", best, (best - ball).dir_deg(), speed);
 }
 
 KickDecision hold(const WorldView& w, Actions& act, double min_clearance = -1e9) {
@@ -92,18 +96,30 @@ double carry_length(const ChainPath& path, Vec2 ball) {
   return len;
 }
 
-KickDecision execute(const Scene& sc, const ChainConfig& cfg, const PredictState* root, const ChainAction* a, const WorldView& w, Actions& act,
-                     double carry_len) {
+KickDecision execute(const Scene& sc, const ChainConfig& cfg, const ChainAction* a, const WorldView& w, Actions& act,
+                     const ExecuteHints& hints, int* kicks_planned) {
   const WorldState& ws = w.state();
-  ChainAction last_shot;
-  if (a == nullptr && root != nullptr && !sc.restart) {
+  if (kicks_planned) *kicks_planned = 0;
+  ChainAction last_shot, last_pass;
+  if (a == nullptr && hints.root != nullptr && !sc.restart) {
     // Nothing is likely enough: the holder is pressed. In range, a shot (the lane the opponents
     // reach latest) beats losing the ball; elsewhere hold only when the opponents cannot get to
     // the held ball, else kick it away.
     int margin = 0;
-    last_shot = last_resort_shot(sc, cfg, *root, margin);
-    if (margin > -kNever && margin >= -cfg.last_resort_shot_margin) a = &last_shot;
-    else return hold(w, act, cfg.pressed_hold_clearance);
+    last_shot = last_resort_shot(sc, cfg, *hints.root, margin);
+    if (margin > -kNever && margin >= -cfg.last_resort_shot_margin) {
+      a = &last_shot;
+    } else {
+      // Out of range: the teammate most likely to get a quick pass, when not hopeless, rather
+      // than a blind clearing kick (away from our goal only: there the clearance is safer).
+      last_pass = last_resort_pass(sc, cfg, *hints.root, margin);
+      const bool hold_ok = skills::plan_hold_ball(ws).clearance >= cfg.pressed_hold_clearance;
+      if (!hold_ok && ws.ball.pos.x >= cfg.last_resort_pass_min_x && margin > -kNever &&
+          margin >= -cfg.last_resort_pass_margin)
+        a = &last_pass;
+      else
+        return hold(w, act, cfg.pressed_hold_clearance);
+    }
   }
   if (a == nullptr || a->kind == ActionKind::Hold) return hold(w, act);
   if (a->kind == ActionKind::Dribble) {
@@ -112,7 +128,7 @@ KickDecision execute(const Scene& sc, const ChainConfig& cfg, const PredictState
     // that cover the run (a long run into free space kicks the ball farther ahead), so the
     // dribbler runs instead of stopping to kick every other cycle.
     skills::DribbleOptions opt;
-    const double len = std::max(carry_len, ws.ball.pos.dist(a->target));
+    const double len = std::max(hints.carry_len, ws.ball.pos.dist(a->target));
     const int cycles = static_cast<int>(std::ceil(len / std::max(cfg.dribble_speed, 0.1) - 1e-6));
     opt.dash_steps = std::clamp(cycles - 1, 1, cfg.dribble_dash_steps_max);
     const skills::DribbleResult r = skills::dribble(ws, a->target, opt, tmp);
@@ -127,8 +143,11 @@ KickDecision execute(const Scene& sc, const ChainConfig& cfg, const PredictState
     return label(Cat::Dribble, 0, "dribble", a->target, dir, speed);
   }
   CommandSet tmp;
-  const skills::KickPlan plan = skills::smart_kick(ws, a->target, a->first_speed, tmp);
+  skills::SmartKickOptions opt;
+  opt.max_kicks = std::clamp(hints.max_kicks, 1, 3);
+  const skills::KickPlan plan = skills::smart_kick(ws, a->target, a->first_speed, opt, tmp);
   if (!plan.ok) return hold(w, act);
+  if (kicks_planned) *kicks_planned = plan.kicks;
   skills::forward_body(tmp, act);
   const bool shoot = a->kind == ActionKind::Shoot;
   const int unum = shoot ? 0 : sc.mate_unum[static_cast<std::size_t>(a->to)];

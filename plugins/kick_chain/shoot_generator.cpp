@@ -15,7 +15,7 @@ ChainAction best_shot(const Scene& sc, const ChainConfig& cfg, const PredictStat
   best.success = 0.0;
   const Vec2 from = s.ball;
   const Vec2 goal{52.5, 0.0};
-  if (from.dist(goal) > cfg.shoot_max_dist || from.x > 52.5) return best;
+  if (fast_dist(from, goal) > cfg.shoot_max_dist || from.x > 52.5) return best;
   const double margin = 0.7;  // stay inside the posts (ball size, kick noise)
   const double half = std::max(sc.goal_half_width - margin, 0.0);
   const int n = cfg.shoot_points;
@@ -25,10 +25,17 @@ ChainAction best_shot(const Scene& sc, const ChainConfig& cfg, const PredictStat
   for (int k = 0; k < n; ++k) {
     const double y = n == 1 ? 0.0 : -half + 2.0 * half * k / (n - 1);
     const Vec2 target{52.5, y};
-    const double dist = from.dist(target);
+    const double dist = fast_dist(from, target);
     const Vec2 dir = (target - from) / std::max(dist, 1e-6);
-    const int kicks = kicks_needed(sc, cfg, root, dir, cfg.shoot_speed);
-    const double speed = std::min(cfg.shoot_speed, sc.ball_speed_max);
+    // The full-speed shot (parking the ball first when one kick cannot give it) and, when that
+    // takes more kicks and is not sure, the fastest one-kick shot: no delay for a close opponent,
+    // and no endless parking when the full speed is just out of one kick's reach.
+    const int full_kicks = kicks_needed(sc, cfg, root, dir, cfg.shoot_speed);
+    const double one_speed = one_kick_speed(sc, cfg, root, dir);
+    for (int variant = 0; variant < 2; ++variant) {
+    const int kicks = variant == 0 ? full_kicks : 1;
+    const double speed = variant == 0 ? std::min(cfg.shoot_speed, sc.ball_speed_max) : one_speed;
+    if (variant == 1 && (full_kicks == 1 || one_speed < cfg.shoot_min_one_kick_speed || best.success >= 0.999)) break;
     const int steps = skills::ball_steps_to_travel(speed, dist, sc.ball_decay);
     if (steps < 1 || steps > kMaxSteps) continue;
     fill_kick_path(sc, from, dir * speed, steps, path);
@@ -47,6 +54,7 @@ ChainAction best_shot(const Scene& sc, const ChainConfig& cfg, const PredictStat
       best.success = success;
       best.final = true;
     }
+    }
   }
   return best;
 }
@@ -57,13 +65,13 @@ ChainAction last_resort_shot(const Scene& sc, const ChainConfig& cfg, const Pred
   best.success = 0.0;
   margin = -kNever;
   const Vec2 from = s.ball;
-  if (from.dist(Vec2{52.5, 0.0}) > cfg.shoot_max_dist || from.x > 52.5) return best;
+  if (fast_dist(from, Vec2{52.5, 0.0}) > cfg.shoot_max_dist || from.x > 52.5) return best;
   const double half = std::max(sc.goal_half_width - 0.7, 0.0);
   const int n = cfg.shoot_points;
   BallPath path;
   for (int k = 0; k < n; ++k) {
     const Vec2 target{52.5, n == 1 ? 0.0 : -half + 2.0 * half * k / (n - 1)};
-    const double dist = from.dist(target);
+    const double dist = fast_dist(from, target);
     const Vec2 dir = (target - from) / std::max(dist, 1e-6);
     const double speed = one_kick_speed(sc, cfg, true, dir);
     if (speed < 1.0) continue;
