@@ -36,6 +36,31 @@ TEST(ServerOutput, ReadsTheLastScoreAndDisconnects) {
   EXPECT_EQ(o.right_goals, 1);
 }
 
+TEST(ServerOutput, CountsEachTeamsConnectedPlayers) {
+  ServerOutcome o;
+  std::string log = "A new (v19) online coach (Early) connected.\n";
+  for (int u = 1; u <= 11; ++u) log += "A new (v19) player (Fullback " + std::to_string(u) + ") connected.\n";
+  for (int u = 1; u <= 9; ++u) log += "A new (v18) player (HELIOS_base " + std::to_string(u) + ") connected.\n";
+  log += "A player (HELIOS_base 3) reconnected.\nScore: 0 - 1\n";
+  ASSERT_TRUE(parse_server_output(log, o));
+  EXPECT_TRUE(o.saw_connections);
+  EXPECT_EQ(o.team[0], "Fullback");
+  EXPECT_EQ(o.team[1], "HELIOS_base");
+  EXPECT_EQ(o.players[0], 11);
+  EXPECT_EQ(o.players[1], 9);
+  EXPECT_EQ(team_shortfall(o, 11), "team 'HELIOS_base' connected 9 of 11 players");
+  EXPECT_EQ(team_shortfall(o, 9), "");
+  EXPECT_EQ(team_shortfall(o, 0), "");
+
+  // One team never came (its players all failed at start): not a match.
+  ASSERT_TRUE(parse_server_output("A new (v19) player (Only 1) connected.\nScore: 25 - 0\n", o));
+  EXPECT_EQ(team_shortfall(o, 11), "only one team ('Only') connected");
+  // A server that lists no connections (the fake one below) is not judged.
+  ASSERT_TRUE(parse_server_output("Score: 2 - 1\n", o));
+  EXPECT_FALSE(o.saw_connections);
+  EXPECT_EQ(team_shortfall(o, 11), "");
+}
+
 TEST(RunSeries, PlaysMatchesInParallelAndMapsSides) {
   const auto out = std::filesystem::temp_directory_path() / "fullback_match_runner_test";
   std::filesystem::remove_all(out);

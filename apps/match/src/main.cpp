@@ -35,6 +35,7 @@ options:
   --normal-mode         real-time server (default: synch mode)
   --alternate-sides     put the team under test on the right in odd matches
   --timeout S           per-match timeout in seconds (default 1800)
+  --min-players N       a match where a team connected fewer players is invalid (default 11, 0: off)
   --out DIR             output directory (default match-out)
   --shot-margin M       metres outside the posts that still count as a shot (default 1)
   --plot-script PATH    goal-distribution plotter (default: tools/plot_goals.py next to the source)
@@ -91,6 +92,7 @@ int main(int argc, char** argv) {
     else if (a == "--normal-mode") cfg.synch_mode = false;
     else if (a == "--alternate-sides") cfg.alternate_sides = true;
     else if (a == "--timeout") cfg.timeout_seconds = integer("--timeout");
+    else if (a == "--min-players") cfg.min_players = integer("--min-players");
     else if (a == "--out") cfg.out_dir = value("--out");
     else if (a == "--plot-script") plot_script = value("--plot-script");
     else if (a == "--shot-margin") {

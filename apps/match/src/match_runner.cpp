@@ -71,9 +71,30 @@ bool parse_score_line(std::string_view line, int& left, int& right) {
 
 }  // namespace
 
+// "A new (v19) player (Team 3) connected." (both servers; coaches say "online coach (Team)").
+void count_connection(std::string_view line, ServerOutcome& out) {
+  constexpr std::string_view kPlayer = ") player (";
+  const std::size_t p = line.find(kPlayer);
+  if (p == std::string_view::npos || !line.starts_with("A new (") || line.find(") connected") == std::string_view::npos)
+    return;
+  std::string_view rest = line.substr(p + kPlayer.size());
+  const std::size_t sp = rest.rfind(' ', rest.find(')'));
+  if (sp == std::string_view::npos || sp == 0) return;
+  const std::string_view team = rest.substr(0, sp);
+  out.saw_connections = true;
+  for (int k = 0; k < 2; ++k) {
+    if (out.team[k].empty()) out.team[k] = std::string(team);
+    if (out.team[k] == team) { ++out.players[k]; return; }
+  }
+}
+
 bool parse_server_output(std::string_view text, ServerOutcome& out) {
   bool found = false;
   out.disconnects = 0;
+  out.team[0].clear();
+  out.team[1].clear();
+  out.players[0] = out.players[1] = 0;
+  out.saw_connections = false;
   while (!text.empty()) {
     const std::size_t nl = text.find('\n');
     const std::string_view line = text.substr(0, nl);
@@ -85,8 +106,19 @@ bool parse_server_output(std::string_view text, ServerOutcome& out) {
       found = true;
     }
     if (line.find("disconnected") != std::string_view::npos) ++out.disconnects;
+    count_connection(line, out);
   }
   return found;
+}
+
+std::string team_shortfall(const ServerOutcome& o, int min_players) {
+  if (min_players <= 0 || !o.saw_connections) return {};
+  if (o.team[1].empty()) return "only one team ('" + o.team[0] + "') connected";
+  for (int k = 0; k < 2; ++k)
+    if (o.players[k] < min_players)
+      return "team '" + o.team[k] + "' connected " + std::to_string(o.players[k]) + " of " +
+             std::to_string(min_players) + " players";
+  return {};
 }
 
 void apply_game_log(const RcgShotReport& log, std::string_view under_test_name, std::string_view opponent_name,
@@ -251,6 +283,10 @@ MatchResult play_one(const RunnerConfig& cfg, int index, int slot) {
   }
   if (!parse_server_output(read_file(dir / "server.log"), o)) {
     r.invalid_reason = "no final score in server output";
+    return r;
+  }
+  if (std::string why = team_shortfall(o, cfg.min_players); !why.empty()) {
+    r.invalid_reason = why;
     return r;
   }
   r.valid = true;

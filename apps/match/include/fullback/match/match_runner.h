@@ -27,6 +27,7 @@ struct RunnerConfig {
   bool synch_mode = true;
   bool alternate_sides = false;           ///< odd matches put the team under test on the right
   double timeout_seconds = 1800;          ///< per match, then the match is invalid
+  int min_players = 11;                   ///< per team, else the match is invalid (0: no check)
   double right_team_delay_seconds = 1.5;  ///< so the left command connects first and gets side l
   double team_exit_grace_seconds = 3.0;   ///< after the server exits, before teams are stopped
   std::string out_dir = "match-out";
@@ -49,8 +50,19 @@ struct ServerOutcome {
   int right_goals = 0;
   int disconnects = 0;
   int cycles = 0;   ///< last cycle mentioned, 0 if unknown
+  /// Teams in the order their first player connected ("A new (vN) player (TEAM UNUM)
+  /// connected." on both servers) and how many of their players connected.
+  std::string team[2];
+  int players[2] = {0, 0};
+  bool saw_connections = false;
 };
 bool parse_server_output(std::string_view text, ServerOutcome& out);
+
+/// Why a match whose server output lists connections is not a fair match: a team that never
+/// came or came with fewer than min_players (a team whose players all failed on a config error
+/// would otherwise hand the other team the left side and its goals). Empty when it is fine or
+/// when the output lists no connections at all (min_players 0 turns the check off).
+std::string team_shortfall(const ServerOutcome& o, int min_players);
 
 /// Fills a valid result's shots from its game log. The team under test's side is under_test_on_right,
 /// unless the log's team names show the two labels the other way round (a team that connected
