@@ -1,7 +1,8 @@
 // Short synch-mode matches on fullback-sim with the real fullback-team / fullback-player
 // programs and plugins. A match passes when the sim's result, its game log and every player's
-// exit summary show a clean match: full time, 22 players, no disconnects, no missed cycles, no
-// parse failures, no server errors, no plugin exceptions, and a ball that was kicked and moved.
+// exit summary show a clean match: full time, 22 players (and each team's online coach), no
+// disconnects, no cycle missed after the kick-off, no parse failures, no server errors, no
+// plugin exceptions, and a ball that was kicked and moved.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -60,6 +61,15 @@ int count_lines(const std::string& console, std::string_view what, std::string_v
   return n;
 }
 
+/// The times of the sim's "Someone missed a cycle at T" lines.
+std::vector<int> missed_cycle_times(const std::string& console) {
+  std::vector<int> times;
+  constexpr std::string_view kMiss = "Someone missed a cycle at ";
+  for (std::size_t at = console.find(kMiss); at != std::string::npos; at = console.find(kMiss, at + 1))
+    times.push_back(std::atoi(console.c_str() + at + kMiss.size()));
+  return times;
+}
+
 bool is_overrun_report(const std::string& line) { return line.find(" share; using the fallback") != std::string::npos; }
 
 /// One team's side of the checks: eleven summaries (numbers 1..11), all clean, and the coach's.
@@ -67,13 +77,16 @@ void expect_clean_team(const MatchRun& run, const ConsoleReport& c, const TeamSp
   const std::string& team = spec.name;
   const bool plugins = !spec.team_file.empty();
   SCOPED_TRACE("team " + team);
+  // The server waits for every player in synch mode, so a player can only have missed what the
+  // sim counted; and those must all be before the kick-off (checked on the sim's side).
+  const int before_kick_off = static_cast<int>(missed_cycle_times(run.sim_console).size());
   std::set<std::string> numbers;
   for (const PlayerSummary& s : c.summaries) {
     SCOPED_TRACE("player " + s.who);
     EXPECT_EQ(s.team, team);
     numbers.insert(s.who);
     EXPECT_GE(s.cycles, cycles) << "a decision every cycle played";
-    EXPECT_EQ(s.missed, 0);
+    EXPECT_LE(s.missed, before_kick_off) << "missed cycles, more than the sim's before the kick-off";
     EXPECT_EQ(s.errors, 0) << "(error ...) replies from the server";
     EXPECT_EQ(s.parse_failures, 0);
   }
@@ -118,15 +131,9 @@ void expect_clean_match(const MatchRun& run, const MatchSpec& spec) {
   EXPECT_EQ(run.result.team_r, spec.right.name);
   EXPECT_EQ(run.result.disconnects_during_game, 0);
   // "Someone missed a cycle at T": at time 0, before the kick-off, a player or coach that has
-  // just connected may still be starting (loading its role's plugins) on a busy machine; no
-  // play is lost then. From the kick-off on, every cycle must be answered.
-  std::vector<int> missed_at;
-  {
-    std::string_view text = run.sim_console;
-    constexpr std::string_view kMiss = "Someone missed a cycle at ";
-    for (std::size_t at = text.find(kMiss); at != std::string_view::npos; at = text.find(kMiss, at + 1))
-      missed_at.push_back(std::atoi(run.sim_console.c_str() + at + kMiss.size()));
-  }
+  // just connected may still be starting (its role's plugins build at its first decision) on a
+  // busy machine or under ASan; no play is lost then. From the kick-off on, every cycle counts.
+  const std::vector<int> missed_at = missed_cycle_times(run.sim_console);
   EXPECT_EQ(static_cast<int>(missed_at.size()), run.result.missed_cycles);
   for (int t : missed_at) EXPECT_EQ(t, 0) << "a cycle missed during the match";
   if (!missed_at.empty()) std::printf("note: %zu cycle(s) missed before the kick-off\n", missed_at.size());
