@@ -103,6 +103,7 @@ ChainConfig ChainConfig::from_params(const Params& p) {
   c.pressed_hold_clearance = d("pressed_hold_clearance", 0.3, -10.0, 5.0);
   c.last_resort_pass_margin = i("last_resort_pass_margin", 1, 0, 50);
   c.last_resort_pass_min_x = d("last_resort_pass_min_x", -15.0, -60.0, 60.0);
+  c.look_at_pass_target = r.get<bool>("look_at_pass_target", {.fallback = true});
   c.opponent_dist_bonus = d("opponent_dist_bonus", 0.5, 0.0, 5.0);
   c.opponent_reach_per_count = d("opponent_reach_per_count", 0.2, 0.0, 2.0);
   c.opponent_turn_steps = i("opponent_turn_steps", 1, 0, 5);

@@ -150,6 +150,9 @@ KickDecision execute(const Scene& sc, const ChainConfig& cfg, const ChainAction*
   if (kicks_planned) *kicks_planned = plan.kicks;
   skills::forward_body(tmp, act);
   const bool shoot = a->kind == ActionKind::Shoot;
+  // Kicks still to come: see the receiver's area once more before the ball goes (the view slot
+  // keeps this neck turn and only chooses the width).
+  if (!shoot && plan.kicks > 1 && cfg.look_at_pass_target) act.look_at_dir((a->target - ws.self.pos).dir_deg());
   const int unum = shoot ? 0 : sc.mate_unum[static_cast<std::size_t>(a->to)];
   return label(shoot ? Cat::Shoot : Cat::Pass, unum, action_kind_name(a->kind), a->target, a->first_dir, a->first_speed);
 }

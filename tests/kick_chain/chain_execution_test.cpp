@@ -47,6 +47,50 @@ TEST(ChainExecution, OurKickInIsPassedNeverDribbledOrHeld) {
   EXPECT_TRUE(std::holds_alternative<Kick>(d.commands.body));
 }
 
+TEST(ChainExecution, APassNeedingMoreKicksLooksAtItsTargetMeanwhile) {
+  // A fast pass from a ball behind the holder parks the ball first (more kicks to come): the
+  // holder turns its neck to where the pass goes and sees the receiver's area once more before
+  // the ball leaves. A one-kick pass leaves the neck to the view slot, and so does the option off.
+  using namespace kick_chain;
+  const auto s = Scenario{}
+                     .self(7, {0, 0}, 0.0)
+                     .ball({-0.55, 0.1})
+                     .teammate(9, {14, 14})
+                     .opponent(1, {50, 0}, true)
+                     .opponent(5, {30, -20});
+  ChainPlanner planner(chain_test::config());
+  ASSERT_TRUE(planner.plan(s.view()));
+  int to = -1;
+  for (std::size_t k = 0; k < planner.scene().mate_unum.size(); ++k)
+    if (planner.scene().mate_unum[k] == 9) to = static_cast<int>(k);
+  ASSERT_GE(to, 0);
+  ChainAction pass;
+  pass.kind = ActionKind::DirectPass;
+  pass.to = static_cast<std::int8_t>(to);
+  pass.target = {14, 14};
+  pass.first_dir = 45.0;
+  const auto run = [&](double speed, bool look, int& kicks) {
+    ChainConfig cfg = chain_test::config();
+    cfg.look_at_pass_target = look;
+    pass.first_speed = speed;
+    CommandSet cmds;
+    const WorldView view = s.view();
+    Actions act(cmds, view);
+    const KickDecision d = execute(planner.scene(), cfg, &pass, view, act, ExecuteHints{}, &kicks);
+    EXPECT_EQ(d.category, Cat::Pass) << d.label();
+    return cmds.turn_neck;
+  };
+  int kicks = 0;
+  const auto neck = run(2.7, true, kicks);
+  ASSERT_GT(kicks, 1);
+  ASSERT_TRUE(neck.has_value());
+  EXPECT_NEAR(neck->moment, 45.0, 1e-6);  // body 0, neck 0: face to the target's direction
+  EXPECT_FALSE(run(2.7, false, kicks).has_value());
+  const auto one = run(0.8, true, kicks);
+  ASSERT_EQ(kicks, 1);
+  EXPECT_FALSE(one.has_value());
+}
+
 TEST(ChainExecution, KicksRightAfterOurRestartKickKeepTheRestartRules) {
   // The restart kick parked the ball (a multi-kick pass); the next cycle is play on, with no dash
   // in between: a dribble now would be a second touch after a dash. Later it is free again.

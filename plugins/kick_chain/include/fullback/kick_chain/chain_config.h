@@ -75,6 +75,7 @@ struct ChainConfig {
   double pressed_hold_clearance = 0.3;  ///< pressed, no shot: hold only with this clearance (m), else clear
   int last_resort_pass_margin = 1;      ///< pressed, no shot, no safe hold: pass unless his opponent is this many cycles early
   double last_resort_pass_min_x = -15.0;  ///< ... from this ball x on (nearer our goal: clear)
+  bool look_at_pass_target = true;  ///< a pass needing more kicks: turn the neck to its target meanwhile
   // Intercept model.
   double opponent_dist_bonus = 0.5;   ///< opponents reach this much farther than their kickable area
   double opponent_reach_per_count = 0.2;  ///< + metres per cycle an opponent was not seen (up to 5)
@@ -131,6 +132,7 @@ inline constexpr std::array kChainParamSpecs{
     ParamSpec{"pressed_hold_clearance", "double", "0.3", "pressed holder, no shot: hold only when the held ball stays this far (m) beyond the opponents' reach, else clear"},
     ParamSpec{"last_resort_pass_margin", "int", "1", "pressed holder, no shot, hold not safe: pass to the likeliest teammate unless his opponent is this many cycles early, else clear"},
     ParamSpec{"last_resort_pass_min_x", "double", "-15.0", "... only from this ball x on (nearer our goal the clearance is safer)"},
+    ParamSpec{"look_at_pass_target", "bool", "true", "while a pass takes more kicks, turn the neck to its target (the view slot keeps it: tactical kick_neck)"},
     ParamSpec{"opponent_dist_bonus", "double", "0.5", "opponents reach this much beyond their kickable area, m"},
     ParamSpec{"opponent_reach_per_count", "double", "0.2", "+ m of reach per cycle an opponent was not seen (<= 5)"},
     ParamSpec{"opponent_turn_steps", "int", "1", "cycles an opponent loses before dashing"},
