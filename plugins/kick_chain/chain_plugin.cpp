@@ -66,7 +66,7 @@ class ChainKick final : public KickBehaviour {
     const auto shot = kick_chain::best_shot(planner_.scene(), s.config(), planner_.root(), true);
     std::fprintf(stderr, "CHAIN t=%d u=%d ball=%.1f,%.1f cat=%d desc=%s tgt=%.1f,%.1f spd=%.2f val=%.1f len=%d shot=%.2f path=",
                  w.time(), w.self().unum, w.ball().pos.x, w.ball().pos.y, static_cast<int>(d.category),
-                 d.description.c_str(), d.target.x, d.target.y, d.first_kick_speed, s.best_value(), p.length, shot.success);
+                 kick_description_name(d.description).data(), d.target.x, d.target.y, d.first_kick_speed, s.best_value(), p.length, shot.success);
     for (int i = 0; i < p.length; ++i) {
       const auto& a = *p.actions[static_cast<std::size_t>(i)];
       std::fprintf(stderr, "%s%s(%.2f)", i ? "|" : "", kick_chain::action_kind_name(a.kind), a.success);

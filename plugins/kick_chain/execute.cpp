@@ -19,11 +19,11 @@ namespace {
 
 using Cat = KickDecision::Category;
 
-KickDecision label(Cat c, int unum, const char* desc, Vec2 target, double dir, double speed) {
+KickDecision label(Cat c, int unum, KickDescription desc, Vec2 target, double dir, double speed) {
   KickDecision d;
   d.category = c;
   d.target_unum = unum;
-  d.description = desc;  // short literals: stays in the small-string buffer
+  d.description = desc;
   d.target = target;
   d.first_kick_dir = dir;
   d.first_kick_speed = speed;
@@ -65,7 +65,7 @@ KickDecision clear_ball(const WorldView& w, Actions& act) {
   opt.max_kicks = 1;
   skills::smart_kick(w.state(), best, speed, opt, tmp);
   skills::forward_body(tmp, act);
-  return label(Cat::Clear, 0, "clear", best, (best - ball).dir_deg(), speed);
+  return label(Cat::Clear, 0, KickDescription::Clear, best, (best - ball).dir_deg(), speed);
 }
 
 KickDecision hold(const WorldView& w, Actions& act, double min_clearance = -1e9) {
@@ -75,7 +75,7 @@ KickDecision hold(const WorldView& w, Actions& act, double min_clearance = -1e9)
   skills::forward_body(tmp, act);
   const double decay = w.server_params().ball_decay;
   const Vec2 first = plan.ball_vel_next / (decay > 0 ? decay : 1.0);
-  return label(Cat::Hold, 0, "hold", w.ball().pos, first.dir_deg(), first.length());
+  return label(Cat::Hold, 0, KickDescription::Hold, w.ball().pos, first.dir_deg(), first.length());
 }
 
 }  // namespace
@@ -140,7 +140,7 @@ KickDecision execute(const Scene& sc, const ChainConfig& cfg, const ChainAction*
       dir = v.dir_deg();
       speed = v.length();
     }
-    return label(Cat::Dribble, 0, "dribble", a->target, dir, speed);
+    return label(Cat::Dribble, 0, KickDescription::Dribble, a->target, dir, speed);
   }
   CommandSet tmp;
   skills::SmartKickOptions opt;
@@ -154,7 +154,7 @@ KickDecision execute(const Scene& sc, const ChainConfig& cfg, const ChainAction*
   // keeps this neck turn and only chooses the width).
   if (!shoot && plan.kicks > 1 && cfg.look_at_pass_target) act.look_at_dir((a->target - ws.self.pos).dir_deg());
   const int unum = shoot ? 0 : sc.mate_unum[static_cast<std::size_t>(a->to)];
-  return label(shoot ? Cat::Shoot : Cat::Pass, unum, action_kind_name(a->kind), a->target, a->first_dir, a->first_speed);
+  return label(shoot ? Cat::Shoot : Cat::Pass, unum, kick_description(a->kind), a->target, a->first_dir, a->first_speed);
 }
 
 }  // namespace fullback::kick_chain

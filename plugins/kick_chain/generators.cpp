@@ -11,6 +11,19 @@ void generate_all(const Scene& sc, const ChainConfig& cfg, const PredictState& s
   generate_hold(sc, cfg, s, depth, out);
 }
 
+KickDescription kick_description(ActionKind k) {
+  switch (k) {
+    case ActionKind::Hold: return KickDescription::Hold;
+    case ActionKind::Dribble: return KickDescription::Dribble;
+    case ActionKind::DirectPass: return KickDescription::DirectPass;
+    case ActionKind::LeadPass: return KickDescription::LeadPass;
+    case ActionKind::ThroughPass: return KickDescription::ThroughPass;
+    case ActionKind::Cross: return KickDescription::Cross;
+    case ActionKind::Shoot: return KickDescription::Shoot;
+  }
+  return KickDescription::None;
+}
+
 }  // namespace fullback::kick_chain
 
 namespace fullback::kick_chain {

@@ -36,19 +36,19 @@ class StarterKick final : public KickBehaviour {
       // Aim at the post farther from their goalie.
       const PlayerInfo* keeper = w.their_goalie();
       const double post_y = (keeper && keeper->pos.y > 0) ? -6.0 : 6.0;
-      return make(KickDecision::Category::Shoot, 0, "shoot", {52.5, post_y}, shoot_speed_, ball);
+      return make(KickDescription::Shoot, 0, {52.5, post_y}, shoot_speed_, ball);
     }
     if (w.is_our_set_play()) return restart_kick(w, ball);
     double opp_dist = 0;
     const bool pressed = w.nearest_opponent_to(ball, &opp_dist) && opp_dist < pressure_dist_;
     if (pressed) {
       if (const PlayerInfo* mate = free_teammate_ahead(w)) {
-        d = make(KickDecision::Category::Pass, mate->unum, "direct pass", mate->pos, pass_speed_, ball);
+        d = make(KickDescription::DirectPass, mate->unum, mate->pos, pass_speed_, ball);
         return d;
       }
-      return make(KickDecision::Category::Clear, 0, "clear", {52.5, ball.y > 0 ? 20.0 : -20.0}, 3.0, ball);
+      return make(KickDescription::Clear, 0, {52.5, ball.y > 0 ? 20.0 : -20.0}, 3.0, ball);
     }
-    return make(KickDecision::Category::Dribble, 0, "dribble", ball + Vec2{5.0, 0.0}, dribble_speed_, ball);
+    return make(KickDescription::Dribble, 0, ball + Vec2{5.0, 0.0}, dribble_speed_, ball);
   }
 
  private:
@@ -69,14 +69,14 @@ class StarterKick final : public KickBehaviour {
       // Arrives with about 1 m/cycle left: distance covered is (v0 - v_end) / (1 - decay).
       const double decay = w.server_params().ball_decay;
       const double speed = std::clamp(best->pos.dist(ball) * (1.0 - decay) + 1.0, pass_speed_, 3.0);
-      return make(KickDecision::Category::Pass, best->unum, "restart pass", best->pos, speed, ball);
+      return make(KickDescription::DirectPass, best->unum, best->pos, speed, ball);
     }
-    return make(KickDecision::Category::Clear, 0, "restart clear", {52.5, ball.y > 0 ? 15.0 : -15.0}, 3.0, ball);
+    return make(KickDescription::Clear, 0, {52.5, ball.y > 0 ? 15.0 : -15.0}, 3.0, ball);
   }
 
-  static KickDecision make(KickDecision::Category c, int unum, const char* desc, Vec2 target, double speed, Vec2 ball) {
+  static KickDecision make(KickDescription desc, int unum, Vec2 target, double speed, Vec2 ball) {
     KickDecision d;
-    d.category = c;
+    d.category = kick_description_category(desc);
     d.target_unum = unum;
     d.description = desc;
     d.target = target;

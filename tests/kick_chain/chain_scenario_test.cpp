@@ -123,9 +123,9 @@ TEST(ChainScenario, DecisionLabelCarriesWhatTheLabelGeneratorNeeds) {
   const auto d = testkit::run_decision(plugin(), chain_test::params(), s);
   ASSERT_TRUE(d.kick);
   ASSERT_EQ(d.kick->category, Cat::Pass) << d.kick->label();
-  EXPECT_TRUE(d.kick->description == "direct pass" || d.kick->description == "lead pass" ||
-              d.kick->description == "through pass")
-      << d.kick->description;
+  EXPECT_TRUE(d.kick->description == KickDescription::DirectPass || d.kick->description == KickDescription::LeadPass ||
+              d.kick->description == KickDescription::ThroughPass)
+      << kick_description_name(d.kick->description);
   EXPECT_NEAR(d.kick->first_kick_dir, (d.kick->target - s.state().ball.pos).dir_deg(), 1e-6);
   EXPECT_GT(d.kick->first_kick_speed, 0.0);
   EXPECT_LE(d.kick->first_kick_speed, 3.0);

@@ -41,6 +41,8 @@ TEST(PluginDecisionMaker, KickableRunsKickSlotElseMoveSlotAndViewEveryCycle) {
   ASSERT_NE(kick, nullptr);
   EXPECT_DOUBLE_EQ(kick->power, 33.0);
   EXPECT_EQ(dm.last_kick().category, KickDecision::Category::Shoot);
+  EXPECT_EQ(dm.last_kick().target_unum, 2) << "the fixture reports its depth parameter (default 2)";
+  EXPECT_FALSE(dm.last_kick_was_fallback());
   EXPECT_TRUE(out.turn_neck) << "view slot ran";
 
   const auto far = Scenario{}.self(7, {0, 0}).ball({20, 0});
@@ -69,7 +71,8 @@ TEST(PluginDecisionMaker, ThrowingPluginFallsBackCountsAndKeepsPlaying) {
   }
   EXPECT_EQ(dm.stats(Slot::Kick).exceptions, 3u);
   EXPECT_EQ(dm.stats(Slot::Kick).fallbacks, 3u);
-  EXPECT_EQ(dm.last_kick().description, "fallback clear");
+  EXPECT_TRUE(dm.last_kick_was_fallback());
+  EXPECT_EQ(dm.last_kick().description, KickDescription::Clear);
   EXPECT_NE(log.str().find("player 4 role 'tester' kick slot: plugin 'throwing_decide' threw: boom at decide; using the fallback (1 so far)"),
             std::string::npos)
       << log.str();
@@ -130,6 +133,43 @@ TEST(PluginDecisionMaker, EmptyRoleUsesBuiltInFallbacks) {
   dm.decide({s.state(), nullptr, 50.0}, out);
   EXPECT_TRUE(std::holds_alternative<Turn>(out.body));
   EXPECT_EQ(dm.stats(Slot::Move).fallbacks, 1u);
+}
+
+// The kick observer (the dataset writer's hook) sees the plugin's decisions with the world the
+// slot decided on, and never the fallback's kicks.
+struct RecordingObserver : KickObserver {
+  int calls = 0;
+  int last_time = -1;
+  KickDecision last;
+  void on_kick(const agent::DecisionInput&, const WorldState& w, const KickDecision& d) noexcept override {
+    ++calls;
+    last_time = w.time;
+    last = d;
+  }
+};
+
+TEST(PluginDecisionMaker, KickObserverSeesPluginDecisionsNotFallbacks) {
+  Fixture f;
+  PluginRegistry reg = registry();
+  RecordingObserver obs;
+  PluginDecisionMaker good(reg, f.role("[kick]\nplugin = \"chain\"\n"), 7, nullptr);
+  good.set_kick_observer(&obs);
+  const auto kickable = Scenario{}.time(42).self(7, {0, 0}).ball({0.5, 0});
+  CommandSet out;
+  good.decide({kickable.state(), nullptr, 50.0}, out);
+  EXPECT_EQ(obs.calls, 1);
+  EXPECT_EQ(obs.last_time, 42);
+  EXPECT_EQ(obs.last.category, KickCategory::Shoot);
+  const auto far = Scenario{}.self(7, {0, 0}).ball({20, 0});
+  good.decide({far.state(), nullptr, 50.0}, out);
+  EXPECT_EQ(obs.calls, 1) << "no kick, no call";
+
+  std::ostringstream log;
+  PluginDecisionMaker bad(reg, f.role("[kick]\nplugin = \"throwing_decide\"\n"), 4, &log);
+  bad.set_kick_observer(&obs);
+  bad.decide({kickable.state(), nullptr, 50.0}, out);
+  EXPECT_TRUE(bad.last_kick_was_fallback());
+  EXPECT_EQ(obs.calls, 1) << "the fallback's kick is not the plugin's decision";
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ TEST(StarterKick, PressedPassesToTheFreeTeammateAhead) {
   ASSERT_TRUE(d.kick);
   EXPECT_EQ(d.kick->category, Cat::Pass);
   EXPECT_EQ(d.kick->target_unum, 9) << d.kick->label();
-  EXPECT_EQ(d.kick->description, "direct pass");
+  EXPECT_EQ(d.kick->description, KickDescription::DirectPass);
 }
 
 TEST(StarterKick, PressedWithNobodyFreeClears) {

@@ -64,11 +64,24 @@ TEST(KickDecision, Label) {
   KickDecision d;
   d.category = KickDecision::Category::Pass;
   d.target_unum = 7;
-  d.description = "through pass";
+  d.description = KickDescription::ThroughPass;
   d.target = {20, -5};
   d.first_kick_dir = 12;
   d.first_kick_speed = 2.5;
   EXPECT_EQ(d.label(), "pass 7 (through pass) -> (20.0, -5.0) dir 12.0 speed 2.50");
+}
+
+TEST(KickDecision, DescriptionNamesRoundTripAndMapToTheirCategory) {
+  for (int i = 0; i <= static_cast<int>(KickDescription::Clear); ++i) {
+    const auto d = static_cast<KickDescription>(i);
+    EXPECT_EQ(parse_kick_description(kick_description_name(d)), d) << i;
+  }
+  EXPECT_EQ(parse_kick_description("fallback clear"), std::nullopt);
+  EXPECT_EQ(kick_description_category(KickDescription::Cross), KickCategory::Pass);
+  EXPECT_EQ(kick_description_category(KickDescription::Hold), KickCategory::Hold);
+  EXPECT_EQ(kick_description_category(KickDescription::Clear), KickCategory::Clear);
+  KickDecision none;
+  EXPECT_EQ(none.label(), "none -> (0.0, 0.0) dir 0.0 speed 0.00");
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ void fallback_move(const WorldView& w, Actions& act) {
 KickDecision fallback_kick(const WorldView& w) {
   KickDecision d;
   d.category = KickDecision::Category::Clear;
-  d.description = "fallback clear";
+  d.description = KickDescription::Clear;
   d.target = w.their_goal();
   d.first_kick_dir = (d.target - w.ball().pos).dir_deg();
   d.first_kick_speed = w.server_params().ball_speed_max;
@@ -164,13 +164,15 @@ void PluginDecisionMaker::decide(const agent::DecisionInput& in, CommandSet& out
     else ++stats_[static_cast<std::size_t>(Slot::Kick)].fallbacks;
     if (ok) {
       apply_kick_decision(d, act);
+      if (kick_observer_) kick_observer_->on_kick(in, w.state(), d);
     } else {
       scratch.clear();
       d = fallback_kick(w);
       apply_kick_decision(d, act);
     }
     out = scratch;
-    last_kick_ = std::move(d);
+    last_kick_ = d;
+    last_kick_fallback_ = !ok;
   } else {
     const WorldView w(world_for(slots_[static_cast<std::size_t>(Slot::Move)], in));
     CommandSet scratch;

@@ -35,6 +35,7 @@ void TeamDecisionMaker::select(int unum) {
   unum_ = unum;
   const RoleConfig& role = config_.role_of(unum);
   active_ = std::make_unique<PluginDecisionMaker>(registry_, role, unum, log_);
+  active_->set_kick_observer(observer_.get());
   checked_.clear();
   if (!log_) return;
   std::ostringstream line;
@@ -61,7 +62,13 @@ void TeamDecisionMaker::decide(const agent::DecisionInput& in, CommandSet& out) 
   active_->decide(in, out);
 }
 
+void TeamDecisionMaker::set_kick_observer(std::unique_ptr<KickObserver> o) {
+  observer_ = std::move(o);
+  if (active_) active_->set_kick_observer(observer_.get());
+}
+
 void TeamDecisionMaker::on_exit() {
+  if (observer_) observer_->finish();
   if (!active_ || !log_) return;
   for (Slot s : {Slot::Move, Slot::Kick, Slot::View}) {
     const SlotStats& st = active_->stats(s);

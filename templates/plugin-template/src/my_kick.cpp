@@ -23,12 +23,12 @@ class MyKick final : public KickBehaviour {
     KickDecision d;
     if (ball.dist(w.their_goal()) < shoot_dist_) {
       d.category = KickDecision::Category::Shoot;
-      d.description = "shoot";
+      d.description = KickDescription::Shoot;
       d.target = {52.5, ball.y > 0 ? -6.0 : 6.0};
       d.first_kick_speed = 3.0;
     } else {
       d.category = KickDecision::Category::Dribble;
-      d.description = "dribble";
+      d.description = KickDescription::Dribble;
       d.target = ball + (w.their_goal() - ball).with_length(4.0);
       d.first_kick_speed = 0.8;
     }

@@ -10,6 +10,7 @@
 
 #include <fullback/sdk/actions.h>
 #include <fullback/sdk/export.h>
+#include <fullback/sdk/kick_decision.h>
 #include <fullback/sdk/world_view.h>
 
 namespace fullback {
@@ -30,20 +31,6 @@ class FULLBACK_SDK_API MoveBehaviour : public Plugin {
   ~MoveBehaviour() override;
   virtual void decide(const WorldView& world, Actions& act) = 0;
 };
-
-/// What a kick decision chose, logged as its label.
-struct FULLBACK_SDK_API KickDecision {
-  enum class Category : std::uint8_t { None, Hold, Dribble, Pass, Shoot, Clear };
-  Category category = Category::None;
-  int target_unum = 0;          ///< pass receiver (0: none)
-  std::string description;      ///< "direct pass", "lead pass", "through pass", "cross", "dribble", ...
-  Vec2 target;                  ///< where the ball should go (own-team frame)
-  double first_kick_dir = 0;    ///< global direction of the first kick, degrees
-  double first_kick_speed = 0;  ///< ball speed after the first kick, m/cycle
-  /// "pass 7 (through pass) -> (20.0, -5.0) dir 12.0 speed 2.50"
-  std::string label() const;
-};
-FULLBACK_SDK_API std::string_view kick_category_name(KickDecision::Category c);
 
 /// Ball kickable. Writes its kick (or hold/dribble) into `act` and returns what it chose. When it
 /// writes no body command but returns a first kick speed > 0, the host kicks with that velocity.

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <fullback/agent/decision_maker.h>
+#include <fullback/plugin_host/kick_observer.h>
 #include <fullback/plugin_host/plugin_registry.h>
 #include <fullback/plugin_host/team_config.h>
 
@@ -53,6 +54,10 @@ class PluginDecisionMaker : public agent::DecisionMaker {
   const SlotStats& stats(Slot s) const { return stats_[static_cast<std::size_t>(s)]; }
   /// The last kick decision (plugin or fallback), as logged.
   const KickDecision& last_kick() const { return last_kick_; }
+  /// True when the last kick came from the host's fallback, not from the kick plugin.
+  bool last_kick_was_fallback() const { return last_kick_fallback_; }
+  /// Shown every kick the plugin decides (not the fallback's); nullptr: none. Not owned.
+  void set_kick_observer(KickObserver* o) { kick_observer_ = o; }
   const PlayerPluginContext& context() const { return *context_; }
 
   /// Default shares of the cycle budget when a slot sets none.
@@ -76,6 +81,8 @@ class PluginDecisionMaker : public agent::DecisionMaker {
   std::array<SlotRuntime, 3> slots_;
   std::array<SlotStats, 3> stats_{};
   KickDecision last_kick_;
+  bool last_kick_fallback_ = false;
+  KickObserver* kick_observer_ = nullptr;
   // Declaration order is destruction order reversed: behaviours go first, then the context
   // (and its predictors), each object releasing its library share after its destructor ran.
   std::unique_ptr<PlayerPluginContext> context_;

@@ -23,6 +23,9 @@ class TeamDecisionMaker : public agent::DecisionMaker {
   const TeamConfig& config() const { return config_; }
   /// The running role's decision maker (nullptr before the number is known).
   const PluginDecisionMaker* active() const { return active_.get(); }
+  /// Shown every kick decision of the running role's kick plugin (the dataset writer); finished
+  /// when the player leaves.
+  void set_kick_observer(std::unique_ptr<KickObserver> o);
   int unum() const { return unum_; }
 
  private:
@@ -32,6 +35,7 @@ class TeamDecisionMaker : public agent::DecisionMaker {
   PluginRegistry registry_;
   int unum_ = 0;
   std::map<std::string, std::unique_ptr<PluginDecisionMaker>> checked_;  ///< one per role, until selected
+  std::unique_ptr<KickObserver> observer_;  // outlives active_ (declared first)
   std::unique_ptr<PluginDecisionMaker> active_;
 };
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include <fullback/sdk/geom/vector2.h>
+#include <fullback/sdk/kick_decision.h>
 #include <fullback/sdk/world_state.h>
 
 namespace fullback::kick_chain {
@@ -17,6 +18,7 @@ inline constexpr int kMaxSceneTypes = kMaxPlayerTypes;
 
 enum class ActionKind : std::uint8_t { Hold, Dribble, DirectPass, LeadPass, ThroughPass, Cross, Shoot };
 const char* action_kind_name(ActionKind k);  ///< "hold", "dribble", "direct pass", ...
+KickDescription kick_description(ActionKind k);  ///< the typed label of an action kind
 inline bool is_pass(ActionKind k) {
   return k == ActionKind::DirectPass || k == ActionKind::LeadPass || k == ActionKind::ThroughPass || k == ActionKind::Cross;
 }
