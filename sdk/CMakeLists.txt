@@ -7,6 +7,9 @@ add_library(fullback_sdk SHARED
   src/actions.cpp
   src/behaviours.cpp
   src/kick_decision.cpp
+  src/features/schema.cpp
+  src/features/extractor.cpp
+  src/features/sorting.cpp
   src/plugin_params.cpp
 )
 add_library(Fullback::sdk ALIAS fullback_sdk)
