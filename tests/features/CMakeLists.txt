@@ -10,3 +10,5 @@ target_link_libraries(features_alloc_test PRIVATE fullback_sdk fullback_testkit 
 gtest_discover_tests(features_alloc_test)
 
 add_executable(dataset_test dataset_test.cpp)
+target_link_libraries(dataset_test PRIVATE fullback_dataset fullback_testkit fullback_warnings GTest::gtest_main)
+gtest_discover_tests(dataset_test)

@@ -112,6 +112,15 @@ ParsedOptions parse_player_options(std::span<const std::string_view> args) {
     } else if (name == "--init-timeout") {
       if (!take(v) || !to_double(v, o.init_timeout_seconds) || o.init_timeout_seconds <= 0)
         return fail("--init-timeout needs a positive number of seconds");
+    } else if (name == "--dataset-dir") {
+      if (!take(v) || v.empty()) return fail("--dataset-dir needs a directory");
+      o.dataset_dir = std::string(v);
+    } else if (name == "--dataset-match") {
+      if (!take(v) || !to_int(v, o.dataset_match) || o.dataset_match < 0 || o.dataset_match > 16000000)
+        return fail("--dataset-match needs a match number 0..16000000");
+    } else if (name == "--dataset-truth") {
+      if (!flag()) return fail("--dataset-truth takes no value");
+      o.dataset_truth = true;
     } else {
       return fail("unknown option '" + n + "' (see --help)");
     }
@@ -146,6 +155,10 @@ std::string player_usage(std::string_view program) {
       --server-wait SEC   give up when the server is silent this long (default 5)
       --init-attempts N   init datagrams to send before giving up (default 5)
       --init-timeout SEC  wait per init attempt (default 1)
+      --dataset-dir DIR   with --team-config: write a row per kick decision of the kick
+                          plugin into DIR (docs/dataset.md; overrides [dataset] dir)
+      --dataset-match N   the match number written in every dataset row
+      --dataset-truth     also write the features on the fullstate world (.truth.npy)
       --help              this text
 
 At exit one summary line is printed:

@@ -392,6 +392,26 @@ TeamConfig load_team_config(const fs::path& path) {
   for (const auto& p : cfg.players) goalies += cfg.roles.at(p.role).goalie ? 1 : 0;
   if (goalies != 1) fail(pos_of(*players, file), "exactly one player must have a goalie role (goalie = true), found " + std::to_string(goalies));
   if (const toml::table* t = r.table("coach")) read_coach(*t, file, cfg);
+  if (const toml::table* t = r.table("dataset")) {
+    TableReader dr(*t, file, "[dataset]");
+    DatasetConfig& d = cfg.dataset;
+    d.pos = dr.pos();
+    d.enabled = dr.opt<bool>("enabled", "true or false").value_or(true);
+    if (auto dir = dr.opt<std::string>("dir", "a string")) {
+      const fs::path p(*dir);
+      d.dir = p.is_absolute() ? p : (base / p).lexically_normal();
+    }
+    d.truth = dr.opt<bool>("truth", "true or false").value_or(false);
+    if (auto n = dr.opt<std::int64_t>("flush_rows", "an integer")) {
+      if (*n < 1 || *n > 100000) fail(dr.pos(*t->get("flush_rows")), "[dataset] flush_rows must be 1..100000");
+      d.flush_rows = static_cast<int>(*n);
+    }
+    if (auto n = dr.opt<std::int64_t>("match", "an integer")) {
+      if (*n < 0 || *n > 16000000) fail(dr.pos(*t->get("match")), "[dataset] match must be 0..16000000");
+      d.match = static_cast<int>(*n);
+    }
+    dr.finish();
+  }
   r.finish();
   return cfg;
 }

@@ -25,6 +25,10 @@ struct PlayerOptions {
   double server_wait_seconds = 5;  ///< no message for this long: the server is gone
   int init_attempts = 5;        ///< init datagrams sent before giving up
   double init_timeout_seconds = 1; ///< wait for an init reply, per attempt
+  // Kick-decision dataset (docs/dataset.md); each overrides the team file's [dataset].
+  std::string dataset_dir;      ///< non-empty: write the dataset there (turns it on)
+  int dataset_match = -1;       ///< >= 0: the match number in every row
+  bool dataset_truth = false;   ///< also the fullstate features (.truth.npy)
 
   /// The port the first datagram goes to.
   int connect_port() const { return coach && !port_given ? port + 2 : port; }

@@ -79,6 +79,17 @@ struct CoachConfig {
   int substitute_from_cycle = 3000;          ///< no tired substitutions before this cycle
 };
 
+/// The optional [dataset] section: each player writes a row per kick decision of its kick
+/// plugin (docs/dataset.md). fullback-player's --dataset-* options override it.
+struct DatasetConfig {
+  bool enabled = false;
+  SourcePos pos;                 ///< the [dataset] table (empty when absent)
+  std::filesystem::path dir;     ///< resolved against the team file
+  bool truth = false;            ///< also the features on the fullstate world, in a .truth.npy beside
+  int flush_rows = 64;           ///< rows buffered before they are written
+  int match = 0;                 ///< the match number written in every row
+};
+
 struct TeamConfig {
   std::filesystem::path file;
   std::string team_name = "Fullback";
@@ -93,6 +104,7 @@ struct TeamConfig {
   std::filesystem::path log_dir;                    ///< resolved; empty = no log files
   std::string log_level = "info";
   CoachConfig coach;
+  DatasetConfig dataset;
 
   const PlayerConfig& player(int unum) const;
   const RoleConfig& role_of(int unum) const;

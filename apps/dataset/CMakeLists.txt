@@ -1,0 +1,5 @@
+add_executable(fullback-dataset main.cpp dataset_info.cpp)
+target_compile_definitions(fullback-dataset PRIVATE FULLBACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(fullback-dataset PRIVATE fullback_dataset fullback_match fullback_warnings)
+set_target_properties(fullback-dataset PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+install(TARGETS fullback-dataset RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
