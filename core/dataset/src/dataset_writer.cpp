@@ -112,7 +112,7 @@ void DatasetWriter::on_kick(const agent::DecisionInput& in, const WorldState& de
   float* row = rows_.data() + static_cast<std::size_t>(buffered_) * kRowWidth;
   const ExtractInfo info = extract_features(WorldView(wm), std::span<float>(row + kRowFeatureBegin, kFeatureCount));
   row[kMetaMatch] = static_cast<float>(opt_.match);
-  row[kMetaSide] = static_cast<float>(side_);
+  row[kMetaSide] = wm.self.side == Side::Right ? -1.0f : 1.0f;
   row[kMetaUnum] = static_cast<float>(wm.self.unum);
   row[kMetaCycle] = static_cast<float>(wm.time);
   row[kMetaPlayMode] = static_cast<float>(wm.play_mode);
