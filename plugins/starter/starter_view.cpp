@@ -25,7 +25,7 @@ class StarterView final : public ViewBehaviour {
         near_dist_(p.get<double>("near_dist", {.min = 0, .max = 120, .fallback = 10})),
         predictor_name_(p.get<std::string>("ball_predictor", {.fallback = std::string()})) {}
 
-  ViewDecision decide(const WorldView& w, const CommandSet&) override {
+  ViewDecision decide(const WorldView& w, const CommandSet&, const KickDecision*) override {
     ViewDecision d;
     const BallInfo& ball = w.ball();
     if (ball.pos_count <= lost_after_) {

@@ -3,8 +3,8 @@
 // stale, ours to intercept, or just kicked by us; otherwise it scans the least recently seen
 // directions, kept in a 72-sector staleness map updated from the view each cycle.
 //
-// The view slot gets this cycle's commands, not the kick decision: after a kick it follows the
-// ball's new direction (computed from the kick command). A kick plugin that wants to look at its
+// The view slot gets this cycle's commands and the kick slot's decision: after a kick it follows
+// the ball's new direction (computed from the kick command actually sent). A kick plugin that wants to look at its
 // planned pass target before the kick turns the neck itself (Actions::look_at_dir); with
 // `kick_neck` the view keeps that neck and only chooses the width. A ball within the visible
 // distance is sensed whatever the face, so the neck is then free to scan (`feel_ball`).
@@ -70,7 +70,7 @@ class TacticalView final : public ViewBehaviour {
       throw ParamError(p.table_pos().str() + ": wide_dist for " + p.owner() + " must not be below narrow_dist");
   }
 
-  ViewDecision decide(const WorldView& w, const CommandSet& body) override {
+  ViewDecision decide(const WorldView& w, const CommandSet& body, const KickDecision* /*kick*/) override {
     const WorldState& ws = w.state();
     const SelfInfo& me = w.self();
     const ServerParams& sp = w.server_params();

@@ -54,6 +54,32 @@ TEST(PluginDecisionMaker, KickableRunsKickSlotElseMoveSlotAndViewEveryCycle) {
   EXPECT_EQ(dm.stats(Slot::View).calls, 2u);
 }
 
+// The view slot gets what the kick slot decided this cycle, and nothing on a move cycle.
+TEST(PluginDecisionMaker, ViewSlotGetsThisCyclesKickDecision) {
+  Fixture f;
+  PluginRegistry reg = registry();
+  PluginDecisionMaker dm(reg, f.role("[move]\nplugin = \"slow\"\n[move.params]\nsleep_ms = 0\n"
+                                     "[kick]\nplugin = \"chain\"\n"
+                                     "[view]\nplugin = \"fixture_view\"\n"),
+                         7, nullptr);
+  const auto holder = Scenario{}.self(7, {0, 0}, 0.0).ball({0.5, 0});
+  CommandSet out;
+  dm.decide({holder.state(), nullptr, 50.0}, out);
+  ASSERT_TRUE(std::holds_alternative<Kick>(out.body));
+  ASSERT_TRUE(out.turn_neck) << "the view got a kick decision";
+  // The fixture view faces the kick's target x as degrees: the goal the fixture kick shoots at.
+  EXPECT_NEAR(out.turn_neck->moment, dm.last_kick().target.x, 1e-9);
+  EXPECT_NEAR(out.turn_neck->moment, 52.5, 1e-9);
+  EXPECT_FALSE(out.change_view);
+
+  const auto far = Scenario{}.self(7, {0, 0}).ball({20, 0});
+  out.clear();
+  dm.decide({far.state(), nullptr, 50.0}, out);
+  ASSERT_TRUE(out.change_view);
+  EXPECT_EQ(out.change_view->width, ViewWidth::Wide) << "move cycle: no kick decision";
+  EXPECT_FALSE(out.turn_neck);
+}
+
 TEST(PluginDecisionMaker, ThrowingPluginFallsBackCountsAndKeepsPlaying) {
   Fixture f;
   PluginRegistry reg = registry();

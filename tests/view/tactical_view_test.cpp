@@ -93,9 +93,9 @@ TEST(TacticalView, LooksWhereOurKickSendsTheBall) {
   const auto s = Scenario{}.self(10, {0, 0}, 0.0).ball({0.6, 0}).teammate(11, {10, 20});
   CommandSet body;
   body.body = Kick{100, 80};  // kicks the ball to the left of the body, towards +y
-  const ViewDecision v = view.decide(s.view(), body);
+  const ViewDecision v = view.decide(s.view(), body, nullptr);
   EXPECT_GT(v.face_dir, 45.0);
-  const ViewDecision plain = view.decide(s.view(), CommandSet{});
+  const ViewDecision plain = view.decide(s.view(), CommandSet{}, nullptr);
   EXPECT_LT(angle_diff_deg(plain.face_dir, 0.0), 45.0);  // ball at the feet: tracked
 }
 
@@ -107,13 +107,13 @@ TEST(TacticalView, KeepsTheNeckTheKickSlotChose) {
   cmds.body = Turn{10};
   cmds.turn_neck = TurnNeck{60};
   auto obj = testkit::create_plugin(plugin(), {}, ctx);
-  const ViewDecision v = dynamic_cast<ViewBehaviour&>(*obj).decide(s.view(), cmds);
+  const ViewDecision v = dynamic_cast<ViewBehaviour&>(*obj).decide(s.view(), cmds, nullptr);
   EXPECT_FALSE(v.turn_neck);
   auto off = testkit::create_plugin(plugin(), testkit::params_for(plugin(), "kick_neck = false"), ctx);
-  EXPECT_TRUE(dynamic_cast<ViewBehaviour&>(*off).decide(s.view(), cmds).turn_neck);
+  EXPECT_TRUE(dynamic_cast<ViewBehaviour&>(*off).decide(s.view(), cmds, nullptr).turn_neck);
   // Not holding the ball (a neck from elsewhere): the view decides as usual.
   const auto far = Scenario{}.self(10, {0, 0}, 0.0).ball({8, 0}).teammate(11, {10, 20});
-  EXPECT_TRUE(dynamic_cast<ViewBehaviour&>(*obj).decide(far.view(), cmds).turn_neck);
+  EXPECT_TRUE(dynamic_cast<ViewBehaviour&>(*obj).decide(far.view(), cmds, nullptr).turn_neck);
 }
 
 // A ball within the visible distance is sensed whatever the face: the neck scans instead.

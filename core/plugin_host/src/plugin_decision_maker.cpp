@@ -154,7 +154,8 @@ void PluginDecisionMaker::decide(const agent::DecisionInput& in, CommandSet& out
   // ---- body: kick slot when the ball is kickable (on the kick slot's world), else move ----
   SlotRuntime& kick_rt = slots_[static_cast<std::size_t>(Slot::Kick)];
   const WorldState* kick_world_peek = (kick_rt.world == WorldSource::Fullstate && in.fwm) ? in.fwm : &in.wm;
-  if (kick_world_peek->self.kickable) {
+  const bool kicked = kick_world_peek->self.kickable;
+  if (kicked) {
     const WorldView w(world_for(kick_rt, in));
     CommandSet scratch;
     Actions act(scratch, w);
@@ -191,7 +192,8 @@ void PluginDecisionMaker::decide(const agent::DecisionInput& in, CommandSet& out
     Actions act(out, w);
     ViewDecision d;
     bool ok = false;
-    if (view_) ok = guarded(Slot::View, [&] { d = view_->decide(w, out); });
+    const KickDecision* kick = kicked ? &last_kick_ : nullptr;  // this cycle's, set above
+    if (view_) ok = guarded(Slot::View, [&] { d = view_->decide(w, out, kick); });
     else ++stats_[static_cast<std::size_t>(Slot::View)].fallbacks;
     if (!ok) d = fallback_view(w);
     apply_view_decision(d, act);

@@ -40,7 +40,7 @@ std::unique_ptr<Plugin> create_plugin(const PluginDescriptor& d, const Params& p
   return plugin;
 }
 
-Decision decide_once(Plugin& plugin, const Scenario& scenario) {
+Decision decide_once(Plugin& plugin, const Scenario& scenario, const KickDecision* kick) {
   Decision out;
   const WorldView view = scenario.view();
   Actions act(out.commands, view);
@@ -50,7 +50,7 @@ Decision decide_once(Plugin& plugin, const Scenario& scenario) {
     out.kick = k->decide(view, act);
     apply_kick_decision(*out.kick, act);
   } else if (auto* v = dynamic_cast<ViewBehaviour*>(&plugin)) {
-    out.view = v->decide(view, out.commands);
+    out.view = v->decide(view, out.commands, kick);
     apply_view_decision(*out.view, act);
   } else if (auto* p = dynamic_cast<Predictor*>(&plugin)) {
     out.prediction.assign(p->output_size(), 0.0);
@@ -61,10 +61,11 @@ Decision decide_once(Plugin& plugin, const Scenario& scenario) {
   return out;
 }
 
-Decision run_decision(const PluginDescriptor& d, const Params& params, const Scenario& scenario, const PluginContext* ctx) {
+Decision run_decision(const PluginDescriptor& d, const Params& params, const Scenario& scenario, const PluginContext* ctx,
+                      const KickDecision* kick) {
   const TestContext own_ctx("test", scenario.state().self.unum);
   std::unique_ptr<Plugin> plugin = create_plugin(d, params, ctx ? *ctx : own_ctx);
-  return decide_once(*plugin, scenario);
+  return decide_once(*plugin, scenario, kick);
 }
 
 }  // namespace fullback::testkit

@@ -61,12 +61,14 @@ struct FULLBACK_SDK_API ViewDecision {
   double face_dir = 0;      ///< global face direction wanted after this cycle's body turn, degrees
 };
 
-/// Every cycle, after the move or kick slot.
+/// Every cycle, after the move or kick slot. `body_so_far` is this cycle's commands; `kick` is what
+/// the kick slot decided this cycle (its fallback's decision if the plugin failed), nullptr when
+/// the ball was not kickable and the move slot played, so a view never re-derives the pass.
 class FULLBACK_SDK_API ViewBehaviour : public Plugin {
  public:
   static constexpr PluginKind kKind = PluginKind::View;
   ~ViewBehaviour() override;
-  virtual ViewDecision decide(const WorldView& world, const CommandSet& body_so_far) = 0;
+  virtual ViewDecision decide(const WorldView& world, const CommandSet& body_so_far, const KickDecision* kick) = 0;
 };
 
 /// Maps a world view to a prediction vector (e.g. where the ball or an opponent will be).

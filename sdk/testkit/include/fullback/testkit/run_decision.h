@@ -45,11 +45,12 @@ struct FULLBACK_SDK_API Decision {
   std::vector<double> prediction;       ///< predictors
 };
 
-/// One decision of an existing plugin object on the scenario.
-FULLBACK_SDK_API Decision decide_once(Plugin& plugin, const Scenario& scenario);
+/// One decision of an existing plugin object on the scenario. A view plugin gets `kick` as the
+/// kick slot's decision of this cycle (nullptr: the move slot played).
+FULLBACK_SDK_API Decision decide_once(Plugin& plugin, const Scenario& scenario, const KickDecision* kick = nullptr);
 /// create_plugin + decide_once.
 FULLBACK_SDK_API Decision run_decision(const PluginDescriptor& d, const Params& params, const Scenario& scenario,
-                                       const PluginContext* ctx = nullptr);
+                                       const PluginContext* ctx = nullptr, const KickDecision* kick = nullptr);
 
 /// Params from TOML text, named like the host names them ("kick plugin 'starter_kick'").
 FULLBACK_SDK_API Params params_for(const PluginDescriptor& d, std::string_view toml_text,
