@@ -7,6 +7,7 @@ add_library(fullback_agent STATIC
   src/command_tracker.cpp
   src/decision_timing.cpp
   src/home_formation.cpp
+  src/latency_histogram.cpp
   src/log.cpp
   src/player_options.cpp
   src/run_summary.cpp

@@ -4,6 +4,7 @@ add_executable(agent_test
   command_tracker_test.cpp
   debug_log_test.cpp
   decision_timing_test.cpp
+  latency_histogram_test.cpp
   player_options_test.cpp
   run_summary_test.cpp
 )

@@ -12,8 +12,11 @@ TEST(RunSummary, FormatsOneLine) {
   s.lost_commands = 3;
   s.errors = 4;
   s.parse_failures = 5;
+  s.latency_p50_ms = 0.25;
+  s.latency_p99_ms = 12.5;
   EXPECT_EQ(format_summary("Team", "7", s),
-            "fullback-player Team 7: cycles=6000 missed=1 late=2 lost_commands=3 errors=4 parse_failures=5");
+            "fullback-player Team 7: cycles=6000 missed=1 late=2 lost_commands=3 errors=4 parse_failures=5"
+            " latency_p50_ms=0.250 latency_p99_ms=12.500");
 }
 
 TEST(RunSummary, InitErrorsHaveClearMessages) {

@@ -11,6 +11,7 @@
 #include <fullback/agent/command_legalizer.h>
 #include <fullback/agent/command_tracker.h>
 #include <fullback/agent/decision_timing.h>
+#include <fullback/agent/latency_histogram.h>
 #include <fullback/agent/log.h>
 #include <fullback/agent/udp_client.h>
 #include <fullback/protocol/decoder.h>
@@ -45,6 +46,7 @@ struct PlayerSession::Impl {
   CommandTracker tracker;
   DebugLog log;
   RunSummary summary;
+  LatencyHistogram latency;     // sense_body -> commands sent, per decision
   std::ofstream accuracy_csv;
   std::optional<world::AccuracyRecorder> accuracy;  // WM vs FWM each decision, when asked for
 
@@ -95,6 +97,8 @@ struct PlayerSession::Impl {
     summary.missed = timing.missed();
     summary.late = timing.late();
     summary.lost_commands = tracker.lost();
+    summary.latency_p50_ms = latency.quantile(0.5);
+    summary.latency_p99_ms = latency.quantile(0.99);
     log.write(LogLevel::Info, "exit", "code=%d late_sees=%d unexpected_sees=%d see_wait=%.1fms", code, timing.late_sees(),
               timing.unexpected_sees(), timing.see_wait_ms());
     log.close();
@@ -314,6 +318,7 @@ struct PlayerSession::Impl {
     tracker.on_sent(cmds);
     sent_since_sense = cmds;
     const double end = now_ms();
+    if (last_sense_at > 0) latency.add(end - last_sense_at);
     const int late_before = timing.late();
     timing.on_decided(end, trigger);
     if (timing.late() > late_before)

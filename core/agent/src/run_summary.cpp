@@ -6,9 +6,10 @@ namespace fullback::agent {
 
 std::string format_summary(std::string_view team, std::string_view who, const RunSummary& s) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "fullback-player %.*s %.*s: cycles=%d missed=%d late=%d lost_commands=%d errors=%d parse_failures=%d",
+  std::snprintf(buf, sizeof buf, "fullback-player %.*s %.*s: cycles=%d missed=%d late=%d lost_commands=%d errors=%d parse_failures=%d"
+                " latency_p50_ms=%.3f latency_p99_ms=%.3f",
                 static_cast<int>(team.size()), team.data(), static_cast<int>(who.size()), who.data(), s.cycles, s.missed,
-                s.late, s.lost_commands, s.errors, s.parse_failures);
+                s.late, s.lost_commands, s.errors, s.parse_failures, s.latency_p50_ms, s.latency_p99_ms);
   return buf;
 }
 

@@ -22,9 +22,12 @@ struct RunSummary {
   int lost_commands = 0;    ///< commands the server's counters never showed
   int errors = 0;           ///< (error ...) replies received
   int parse_failures = 0;   ///< datagrams that did not decode
+  double latency_p50_ms = 0;  ///< command latency after the cycle's sense_body (latency_histogram.h)
+  double latency_p99_ms = 0;
 };
 
-/// "fullback-player <team> <who>: cycles=.. missed=.. late=.. lost_commands=.. errors=.. parse_failures=..";
+/// "fullback-player <team> <who>: cycles=.. missed=.. late=.. lost_commands=.. errors=.. parse_failures=..
+/// latency_p50_ms=.. latency_p99_ms=..";
 /// `who` is the uniform number, "coach", or "?" when never connected.
 std::string format_summary(std::string_view team, std::string_view who, const RunSummary& s);
 
