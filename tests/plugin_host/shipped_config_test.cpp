@@ -42,6 +42,24 @@ TEST(ShippedTeam, PaperModesDifferOnlyInWorlds) {
   }
 }
 
+// The paper's modes are the real default team (formation, chain, tactical view), not the starter.
+TEST(ShippedTeam, PaperModesAreTheDefaultTeam) {
+  const auto dir = std::string(FULLBACK_SOURCE_DIR "/config/teams/");
+  const auto def = load_team_config(dir + "default.toml");
+  for (const char* mode : {"paper-noisy.toml", "paper-kick-fullstate.toml", "paper-fullstate.toml"}) {
+    const auto paper = load_team_config(dir + mode);
+    EXPECT_NE(paper.team_name, def.team_name) << mode << ": plays against the default team";
+    for (int unum = 1; unum <= 11; ++unum) {
+      EXPECT_EQ(paper.role_of(unum).move->plugin, def.role_of(unum).move->plugin) << mode << " " << unum;
+      EXPECT_EQ(paper.role_of(unum).kick->plugin, def.role_of(unum).kick->plugin) << mode << " " << unum;
+      EXPECT_EQ(paper.role_of(unum).view->plugin, def.role_of(unum).view->plugin) << mode << " " << unum;
+    }
+    EXPECT_EQ(paper.role_of(9).move->plugin, "formation");
+    EXPECT_EQ(paper.role_of(9).kick->plugin, "chain");
+    EXPECT_EQ(paper.role_of(9).view->plugin, "tactical");
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Config, ShippedTeam,
                          ::testing::Values("starter", "default", "paper-noisy", "paper-kick-fullstate",
                                            "paper-fullstate"));
