@@ -53,7 +53,7 @@ out="${OUT:-$(mktemp -d "${TMPDIR:-/tmp}/fullback-match.XXXXXX")}"
 mkdir -p "$out/conf"
 echo "play-match: $kind ($server), ${half}s halves, synch_mode=$synch, logs in $out"
 
-# rcssserver creates its config files in RCSS_CONF_DIR: a fresh one per run (fixtures-howto.md §1).
+# rcssserver creates its config files in RCSS_CONF_DIR: a fresh one per run (docs/protocol.md §13).
 RCSS_CONF_DIR="$out/conf" "$server" \
   server::synch_mode="$synch" server::auto_mode=true \
   server::connect_wait=100 server::kick_off_wait=5 server::game_over_wait=5 \

@@ -57,7 +57,7 @@ install(FILES
   ${PROJECT_SOURCE_DIR}/cmake/FullbackPluginHelpers.cmake
   DESTINATION ${FULLBACK_CMAKE_INSTALL_DIR})
 
-# Skills (issue #5): physics helpers and body skills over a WorldState.
+# Skills: physics helpers and body skills over a WorldState.
 target_sources(fullback_sdk PRIVATE
   src/skills/physics.cpp
   src/skills/turn_to.cpp

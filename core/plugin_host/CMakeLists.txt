@@ -15,7 +15,8 @@ target_include_directories(fullback_plugin_host PUBLIC ${PROJECT_SOURCE_DIR}/cor
 target_link_libraries(fullback_plugin_host
   PUBLIC fullback_sdk
   PRIVATE fullback_warnings Boost::headers tomlplusplus::tomlplusplus)
-# std::filesystem types in Boost.DLL, so nothing from Boost needs linking (plugin-design.md §2.3).
+# BOOST_DLL_USE_STD_FS: Boost.DLL takes std::filesystem paths instead of boost::filesystem, so
+# nothing from Boost needs linking (Boost.DLL is header-only then).
 target_compile_definitions(fullback_plugin_host PRIVATE
   BOOST_DLL_USE_STD_FS
   FULLBACK_BUILD_PLUGIN_DIR="${FULLBACK_PLUGIN_OUTPUT_DIR}"

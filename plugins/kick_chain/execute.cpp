@@ -40,9 +40,8 @@ Vec2 kick_effect(const WorldState& ws, const Kick& k) {
   return skills::ball_velocity_after_kick(sp, vel, accel);
 }
 
-// Away from the nearest opponents, forward, as hard as one kick goes. (A softer clearance in
-// their half, stopping in play, lost more balls to their deep defence: 1.4 against 3.0 goals a
-// match over 10 matches.)
+// Away from the nearest opponents, forward, as hard as one kick goes: a softer clearance that
+// stops in their half gives the ball to their deep defence.
 KickDecision clear_ball(const WorldView& w, Actions& act) {
   const Vec2 ball = w.ball().pos;
   const double reach = 25.0;

@@ -259,7 +259,8 @@ std::vector<std::string> replies(Udp& c, int ms) {
 
 bool has(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
 
-// The limits rcssserver 19 puts on online-coach substitutions (protocol.md §11, physics.md §14.2).
+// The limits rcssserver 19 puts on online-coach substitutions (docs/protocol.md §11,
+// docs/physics.md §14.2).
 TEST(CoachLoopback, SimKeepsTheServersTypeLimits) {
   sim::server::Server server(server_config());
   std::string error;

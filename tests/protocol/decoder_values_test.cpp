@@ -1,5 +1,5 @@
 // Decoded values checked field by field against messages copied from the recorded traffic
-// (tests/data/protocol) and the examples of protocol.md.
+// (tests/data/protocol) and the examples of docs/protocol.md.
 #include <gtest/gtest.h>
 
 #include <string>

@@ -1,5 +1,5 @@
 // Same seed → same match; different seed → different match; a copied simulator continues
-// exactly like the original (physics.md §16: one seeded engine owned by the simulator).
+// exactly like the original (docs/physics.md §16: one seeded engine owned by the simulator).
 #include <gtest/gtest.h>
 
 #include <cstring>

@@ -29,7 +29,7 @@ TEST_F(KickPredictionTest, BallFollowsTheDecayAndTheOriginalIsUntouched) {
   const MatchState before = sim.state();
   const KickPrediction p = predict_kick(sim, Side::Left, 10, Kick{100.0, 0.0}, 10);
   EXPECT_EQ(p.kick, CommandResult::Done);
-  // (kick 100 0) with the ball 0.5 m ahead: first move 2.58911, then ×0.94 per step (physics.md §7).
+  // (kick 100 0) with the ball 0.5 m ahead: first move 2.58911, then ×0.94 per step (docs/physics.md §7).
   double x = 0.5, v = 2.7 * (1.0 - 0.25 * (0.5 - 0.385) / 0.7);
   for (int t = 1; t <= 10; ++t) {
     x += v;

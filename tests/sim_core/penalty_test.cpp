@@ -1,4 +1,4 @@
-// Penalty shoot-out after a drawn game (physics.md §12.11).
+// Penalty shoot-out after a drawn game (docs/physics.md §12.11).
 #include <gtest/gtest.h>
 
 #include <cmath>

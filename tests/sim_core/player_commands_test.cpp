@@ -1,5 +1,5 @@
-// Command semantics that the fixtures do not show (protocol.md §7.1 quirks, §5.4 locking,
-// §8.3 fouls, §15 arm) plus a few that they do, checked on the in-process API.
+// Command semantics that the fixtures do not show (docs/protocol.md §7.1 quirks; docs/physics.md
+// §5.4 locking, §8.3 fouls, §15 arm) plus a few that they do, checked on the in-process API.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Referee decisions (physics.md §12): ball out, goal, offside, back pass, catch fault, half
+// Referee decisions (docs/physics.md §12): ball out, goal, offside, back pass, catch fault, half
 // time, time over, drop ball, free-kick fault.
 #include <gtest/gtest.h>
 

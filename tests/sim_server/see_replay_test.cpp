@@ -241,7 +241,7 @@ TEST(SenseBodyReplay, SameValuesAsTheRealServer) {
     for (std::size_t k = 0; k < a.size(); ++k) {
       if (a[k] == b[k]) continue;
       same = false;
-      // Directions at whole degrees may truncate to the neighbouring integer (protocol.md 6.2).
+      // Directions at whole degrees may truncate to the neighbouring integer (docs/protocol.md 6.2).
       const bool angle = k > 0 && (b[k - 1] == "head_angle" || (k > 1 && b[k - 2] == "speed"));
       EXPECT_TRUE(angle && std::abs(num(a[k]) - num(b[k])) <= 1.0) << b[k - 1] << ": " << a[k] << " vs " << b[k]
                                                                     << "\n" << out.view() << "\n" << sb;

@@ -139,7 +139,7 @@ TEST(See, AtParkingSpotEqualsRecordingUpToVelocityHiding) {
 TEST(See, EveryObjectFormIsARecordedOne) {
   std::set<std::string> recorded = item_shapes(testing::received("match_see.txt", "(see "));
   for (auto& s : item_shapes(testing::received("v19_init_player.txt", "(see "))) recorded.insert(s);
-  // Forms documented from real traffic in protocol.md 6.1.11 but not in the trimmed sample.
+  // Forms documented from real traffic in docs/protocol.md 6.1.11 but not in the trimmed sample.
   recorded.insert("((p S) N N t)");
   recorded.insert("((p S) N N N t)");
   ASSERT_GT(recorded.size(), 20u);

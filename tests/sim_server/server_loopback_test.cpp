@@ -442,7 +442,7 @@ namespace {
 TEST(ServerLoopback, HearingCapacityEarAndPartialMessages) {
   // One listener, two opponents that both say something every cycle: per cycle the listener
   // hears one opponent message in full; the other is dropped, or arrives as "(hear T opp)"
-  // once partial hearing for opponents is on (physics.md 11).
+  // once partial hearing for opponents is on (docs/physics.md 11).
   RunningServer rs(make_config({"server::synch_mode=true", "--max-cycles", "30"}));
   const auto port = rs.server().player_port();
   int full = 0, partial = 0, after_off = 0, cycles = 0;

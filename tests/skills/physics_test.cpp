@@ -11,7 +11,7 @@ const ServerParams kSp{};
 const PlayerType kType{};
 
 TEST(Physics, DashFromRestMatchesObservedServer) {
-  // physics.md §3 observed: (dash 100) from rest -> +0.6 m, velocity 0.24, then 0.096, 0.0384.
+  // docs/physics.md §3 observed: (dash 100) from rest -> +0.6 m, velocity 0.24, then 0.096, 0.0384.
   const Vec2 a = dash_accel(kSp, kType, 0.0, 100.0, 0.0, 1.0);
   EXPECT_NEAR(a.x, 0.6, 1e-12);
   EXPECT_NEAR(a.y, 0.0, 1e-12);

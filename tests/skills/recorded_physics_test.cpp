@@ -63,7 +63,7 @@ TEST(RecordedPhysics, KickDashAndTurnPredictTheNextStep) {
       body = normalize_deg(body + turn_angle_for_moment(sp, type, st.a1, pvel.length()));
       ++turns;
     }
-    // Speeds are clipped only when something accelerated the object (physics.md §3).
+    // Speeds are clipped only when something accelerated the object (docs/physics.md §3).
     const Vec2 pv = paccel.length2() > 0 ? player_velocity_after_accel(sp, type, pvel, paccel) : pvel;
     const Vec2 bv = baccel.length2() > 0 ? ball_velocity_after_kick(sp, bvel, baccel) : bvel;
     const Vec2 np = ppos + pv, nb = bpos + bv;

@@ -1,6 +1,6 @@
 #pragma once
 // Test-side helpers: a WorldState with default parameters, and a noise-free one-player stepper
-// written from physics.md (§3, §4, §5.1, §7, §10) independently of the skills' own helpers.
+// written from docs/physics.md (§3, §4, §5.1, §7, §10) independently of the skills' own helpers.
 #include <cmath>
 #include <variant>
 

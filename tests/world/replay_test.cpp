@@ -85,7 +85,7 @@ TEST(WorldReplay, AccuracyAgainstFullstateInPlayOn) {
   ASSERT_GT(s.cycles, 200u);
   // Measured on this data (play_on, 304 cycles): self 0.024 / p95 0.052 m, body 0.22 deg,
   // ball 0.09 m at 0-10 m, ball seen at 10-20 m 0.34 m, players seen 0.16 m (0-10) and
-  // 0.33 m (10-20). The bounds leave ~25% headroom and sit below the librcsc anchors
+  // 0.33 m (10-20). The bounds leave ~25% headroom and sit below what librcsc reaches
   // (self 0.044 / 0.110 m, body 0.65 deg, ball 0.26 / 0.48 m, players 0.19 / 0.42 m).
   EXPECT_LT(s.self_pos.mean, 0.032);
   EXPECT_LT(s.self_pos.p95, 0.070);

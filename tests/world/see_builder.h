@@ -1,5 +1,5 @@
 #pragma once
-// Builds see messages the way the server would (protocol.md §6.1.3-§6.1.6, classic noise),
+// Builds see messages the way the server would (docs/protocol.md §6.1.3-§6.1.6, classic noise),
 // from a true pose in the GLOBAL frame, for hand-made world-model tests.
 #include <cmath>
 #include <string_view>

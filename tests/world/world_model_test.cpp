@@ -40,7 +40,7 @@ TEST_F(WorldModelTest, LocalizesFromTheFirstSee) {
 }
 
 TEST_F(WorldModelTest, SeeBeforeAnySenseBody) {
-  // The first see after connecting can come before any step (protocol.md §6.1.9).
+  // The first see after connecting can come before any step (docs/protocol.md §6.1.9).
   TruePose p{{-12.0, -7.0}, 100.0, 0.0};
   wm.set_identity(Side::Left, 7, false, "Us");
   wm.update_see(test::make_see(0, p));

@@ -133,7 +133,7 @@ struct PlayerSession::Impl {
         if (st == UdpClient::Recv::Timeout) break;
         const auto type = decoder.decode({rx.data(), n});
         if (type == protocol::MessageType::Init || type == protocol::MessageType::Reconnect) {
-          client.follow_last_sender();  // the dedicated port (protocol.md §1)
+          client.follow_last_sender();  // the dedicated port (docs/protocol.md §1)
           side = decoder.init().side;
           unum = type == protocol::MessageType::Init ? decoder.init().unum : opt.reconnect_unum;
           return -1;

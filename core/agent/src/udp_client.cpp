@@ -58,7 +58,7 @@ void UdpClient::watch_signals() {
 }
 
 bool UdpClient::send(std::string_view text) {
-  // One datagram: the text and its NUL terminator (protocol.md §1).
+  // One datagram: the text and its NUL terminator (docs/protocol.md §1).
   std::array<asio::const_buffer, 2> parts{asio::buffer(text.data(), text.size()), asio::buffer("\0", 1)};
   boost::system::error_code ec;
   impl_->socket.send_to(parts, impl_->peer, 0, ec);

@@ -23,7 +23,7 @@ void SubstitutionLedger::set_params(const ServerParams& server, const PlayerPara
   pt_max_ = player.pt_max;
   subs_max_ = player.subs_max;
   allow_mult_default_ = player.allow_mult_default_type;
-  // half_time is sent in seconds of 100 ms cycles (protocol.md §4); negative = no time limit.
+  // half_time is sent in seconds of 100 ms cycles (docs/protocol.md §4); negative = no time limit.
   if (server.half_time < 0 || server.simulator_step <= 0) {
     last_cycle_ = -1;
   } else {

@@ -66,7 +66,7 @@ bool name_char_ok(char c) {
          c == '-';
 }
 
-/// 1..15 characters of [A-Za-z0-9_+-] (protocol.md §2.1).
+/// 1..15 characters of [A-Za-z0-9_+-] (docs/protocol.md §2.1).
 bool team_name_ok(std::string_view team) {
   if (team.empty() || team.size() > 15) return false;
   for (char c : team)

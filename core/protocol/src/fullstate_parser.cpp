@@ -1,5 +1,5 @@
 // (fullstate TIME (pmode M) (vmode Q W) (count ...) (arm ...) (score A B) ((b) ...) PLAYER...)
-// in the v18/19 layout (protocol.md §6.4); items are matched by name, so the older layouts
+// in the v18/19 layout (docs/protocol.md §6.4); items are matched by name, so the older layouts
 // with fewer items decode as well.
 #include "parsers.h"
 #include "player_entry.h"

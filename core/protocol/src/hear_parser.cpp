@@ -1,4 +1,4 @@
-// (hear ...) in all its player, coach and trainer forms (protocol.md §6.3, §11, §12).
+// (hear ...) in all its player, coach and trainer forms (docs/protocol.md §6.3, §11, §12).
 #include "parsers.h"
 
 namespace fullback::protocol::detail {

@@ -1,6 +1,6 @@
 #pragma once
 // Internal: what a fullstate player entry and a see_global player entry have in common
-// (protocol.md §6.4, §11): after the name, X Y VX VY BODY NECK and optional pointing numbers,
+// (docs/protocol.md §6.4, §11): after the name, X Y VX VY BODY NECK and optional pointing numbers,
 // then one-letter flags; and the ball object ((b) X Y VX VY). Templates, because
 // FullstatePlayer / GlobalPlayer and FullstateMessage / SeeGlobalMessage name these fields alike.
 #include <array>

@@ -1,6 +1,6 @@
 // (see_global TIME ((g r) X Y) ((g l) X Y) ((b) X Y VX VY)
 //   ((p "TEAM" UNUM [goalie]) X Y VX VY BODY NECK [POINTDIR] [t|k|f] [r|y]) ...)
-// for the online coach and the trainer (protocol.md §11).
+// for the online coach and the trainer (docs/protocol.md §11).
 #include "parsers.h"
 #include "player_entry.h"
 

@@ -16,7 +16,7 @@ int tens(std::string_view s, int max) {
   return v >= 1 && v <= max ? v : 0;
 }
 
-/// Landmark id from the words after "f" (protocol.md §6.1.2 order), or -1.
+/// Landmark id from the words after "f" (docs/protocol.md §6.1.2 order), or -1.
 int flag_id(const std::string_view* w, int n) {
   if (n == 1) return is1(w[0], 'c') ? 0 : -1;
   if (w[0].size() != 1) return -1;

@@ -27,7 +27,7 @@ Eigen::Matrix2d polar_cov(double dir_deg, double var_r, double var_t) {
 Vec2 sighting_position(const PolarSighting& s) { return s.observer + Vec2::polar(s.dist, s.dir_global); }
 
 Vec2 sighting_velocity(const PolarSighting& s) {
-  // distchg = reported * Q(raw / d, 0.02); dirchg = Q(deg(v_t / d), 0.1) (protocol.md §6.1.7)
+  // distchg = reported * Q(raw / d, 0.02); dirchg = Q(deg(v_t / d), 0.1) (docs/protocol.md §6.1.7)
   const double rd = s.reported_dist > 1e-6 ? s.reported_dist : s.dist;
   const double radial = s.dist_change / rd * s.dist;
   const double tangential = s.dir_change * kDeg2Rad * s.dist;

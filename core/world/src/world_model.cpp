@@ -62,7 +62,7 @@ void WorldModel::predict_ball(const protocol::SenseBodyMessage& sb, bool kicked,
   if (!ball_.initialized()) return;
   double accel_sigma = 0.01;
   if (kicked) {
-    // Our own kick acted on the ball state of last cycle (physics.md §7).
+    // Our own kick acted on the ball state of last cycle (docs/physics.md §7).
     if (const Kick* k = std::get_if<Kick>(&last_sent.body)) {
       const PlayerType& type = params_->type(state_.self.type_id);
       const Vec2 rel = ball_.pos() - pos_;
@@ -171,7 +171,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
       const double decay = self_decay();
       if (sb.collision_player || sb.collision_post || sb.collision_ball) {
         // The reported velocity was multiplied by -0.1 after the move: the move itself is
-        // last velocity + our dash (physics.md §3, §10), plus an unknown separation push.
+        // last velocity + our dash (docs/physics.md §3, §10), plus an unknown separation push.
         const BodyCommand none;
         const Vec2 v_post = predict_self_velocity(prev_vel, dashed ? last_sent.body : none, body_, state_.self.effort, type, sp);
         pos_ += v_post / decay;
@@ -192,7 +192,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   predict_ball(sb, kicked, last_sent);
   if (holding_ball_ && (kicked || state_.play_mode == PlayMode::PlayOn)) holding_ball_ = false;
   if (holding_ball_) {
-    // A caught ball sits in front of the goalie (physics.md §9), also after its moves.
+    // A caught ball sits in front of the goalie (docs/physics.md §9), also after its moves.
     const PlayerType& t = params_->type(state_.self.type_id);
     ball_.reset(pos_ + Vec2::polar(t.player_size + sp.ball_size, body_), pos_var_ + 0.01, {}, 1e-6);
     ball_pos_count_ = std::min(ball_pos_count_, 1);
@@ -204,7 +204,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   players_.age(player_motion());
 
   SelfInfo& s = state_.self;
-  // Recovery is not sent. It only falls, by recover_dec per step at low stamina (physics.md
+  // Recovery is not sent. It only falls, by recover_dec per step at low stamina (docs/physics.md
   // §6); and the capacity drops by exactly the stamina recovered in the step, so
   // inc / stamina_inc_max measures it (capacity is printed with 6 digits: +-0.5 above 1e5).
   if (!first && std::isfinite(sb.capacity) && std::isfinite(sb.stamina)) {
@@ -240,7 +240,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   export_state();
 }
 
-// The referee's placement of players standing in the wrong half (physics.md §12.1, §12.2),
+// The referee's placement of players standing in the wrong half (docs/physics.md §12.1, §12.2),
 // applied by the server at every step of before_kick_off and kick_off modes.
 void WorldModel::apply_kick_off_placement() {
   const ServerParams& sp = params_->server;

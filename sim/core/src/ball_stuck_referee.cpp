@@ -1,4 +1,4 @@
-// Drop ball when the ball stays in a small area for drop_ball_time steps (physics.md §12.8).
+// Drop ball when the ball stays in a small area for drop_ball_time steps (docs/physics.md §12.8).
 #include "referee_actions.h"
 
 namespace fullback::sim::detail::ball_stuck_referee {

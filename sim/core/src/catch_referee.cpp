@@ -1,4 +1,4 @@
-// Goalie catches (physics.md §12.7): catch outside the penalty area, carrying the ball out,
+// Goalie catches (docs/physics.md §12.7): catch outside the penalty area, carrying the ball out,
 // back passes.
 #include <fullback/sim/referee.h>
 

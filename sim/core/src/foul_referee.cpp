@@ -1,4 +1,4 @@
-// Fouls and cards after successful tackles (physics.md §8.3).
+// Fouls and cards after successful tackles (docs/physics.md §8.3).
 #include <cmath>
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-// Set plays (physics.md §12.5, §12.6): clearing opponents from the ball, the switch to play_on,
+// Set plays (docs/physics.md §12.5, §12.6): clearing opponents from the ball, the switch to play_on,
 // the drop-ball timer, goal-kick rules and the free-kick fault (double touch after a dash).
 #include <algorithm>
 #include <cmath>

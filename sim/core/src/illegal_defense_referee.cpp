@@ -1,4 +1,4 @@
-// Illegal defense (physics.md §12.10): too many defenders in the zone in front of their goal for
+// Illegal defense (docs/physics.md §12.10): too many defenders in the zone in front of their goal for
 // too long while the opponents have the ball in that half. Off unless illegal_defense_number > 0.
 #include <cmath>
 

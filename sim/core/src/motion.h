@@ -1,5 +1,5 @@
 #pragma once
-// Per-step motion of one movable object (physics.md §3): acceleration, noise, wind, goal posts,
+// Per-step motion of one movable object (docs/physics.md §3): acceleration, noise, wind, goal posts,
 // decay. Private to the library.
 #include <algorithm>
 #include <cmath>

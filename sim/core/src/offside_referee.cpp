@@ -1,4 +1,4 @@
-// Offside (physics.md §12.9): candidates are marked at every kick, called when one of them
+// Offside (docs/physics.md §12.9): candidates are marked at every kick, called when one of them
 // plays the ball.
 #include <algorithm>
 #include <cmath>

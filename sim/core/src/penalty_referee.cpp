@@ -1,4 +1,4 @@
-// Penalty shoot-out after a drawn game (physics.md §12.11): setup / ready / taken / miss /
+// Penalty shoot-out after a drawn game (docs/physics.md §12.11): setup / ready / taken / miss /
 // score per kick, the placement of both teams, fouls, and the winner.
 #include <cmath>
 #include <limits>
@@ -270,7 +270,7 @@ void handle_timer(SimContext& ctx, bool left_ok, bool right_ok) {
     return;
   }
   if (left_ok && right_ok) {
-    // The goal line of the penalty goal, as for a normal goal (physics.md §12.3).
+    // The goal line of the penalty goal, as for a normal goal (docs/physics.md §12.3).
     const Vec2 prev = st.prev_ball_pos, now = s.ball.pos;
     const double line = kHalfLength + ctx.sp().ball_size;
     const double half_goal = ctx.sp().goal_width * 0.5 + kGoalPostRadius;

@@ -6,7 +6,7 @@ namespace fullback::sim::detail {
 
 using PM = PlayMode;
 
-/// Modes in which objects move but the clock stops (physics.md §2): goals and infringements.
+/// Modes in which objects move but the clock stops (docs/physics.md §2): goals and infringements.
 constexpr bool is_stoppage_mode(PM m) {
   switch (m) {
     case PM::Goal_l: case PM::Goal_r: case PM::Offside_l: case PM::Offside_r:
@@ -19,7 +19,7 @@ constexpr bool is_stoppage_mode(PM m) {
   }
 }
 
-/// Modes in which a kick is a fault (physics.md §7).
+/// Modes in which a kick is a fault (docs/physics.md §7).
 constexpr bool kick_forbidden(PM m) {
   return m == PM::BeforeKickOff || m == PM::TimeOver || is_stoppage_mode(m);
 }

@@ -64,7 +64,7 @@ CommandResult apply_command(SimContext& ctx, int index, const BipedalDash& c) {
   if ((c.left && !finite(c.left->power, c.left->dir)) || (c.right && !finite(c.right->power, c.right->dir))) {
     return CommandResult::Ignored;
   }
-  // Leg forms only check the legs' own marks (protocol.md §7.1 quirk).
+  // Leg forms only check the legs' own marks (docs/protocol.md §7.1 quirk).
   Player& p = ctx.player(index);
   bool any = false;
   if (c.left && !p.leg_l.used) {

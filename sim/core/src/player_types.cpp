@@ -1,4 +1,4 @@
-// Heterogeneous player types as rcssserver 19 draws them (physics.md §14.1).
+// Heterogeneous player types as rcssserver 19 draws them (docs/physics.md §14.1).
 #include <algorithm>
 #include <cmath>
 #include <random>

@@ -68,7 +68,7 @@ struct FoulCall {
   bool any() const { return charge || yellow || red; }
 };
 namespace foul_referee {
-/// The foul checks of a successful tackle (physics.md §8.3), incl. charging the opponents.
+/// The foul checks of a successful tackle (docs/physics.md §8.3), incl. charging the opponents.
 FoulCall check_foul(SimContext& ctx, int tackler, bool foul);
 void on_tackle(SimContext& ctx, int tackler, bool foul);
 void analyse(SimContext& ctx);

@@ -153,7 +153,7 @@ void Simulator::kick_off() {
   const auto& gp = *params_;
   if (state_.time == 0 && gp.type_count > 1 && !gp.player.allow_mult_default_type &&
       (gp.server.nr_normal_halfs > 0 || gp.server.nr_extra_halfs > 0)) {
-    // Distinct types per team: the goalie first, then by uniform number (physics.md §14.2).
+    // Distinct types per team: the goalie first, then by uniform number (docs/physics.md §14.2).
     for (const Side side : {Side::Left, Side::Right}) {
       std::array<bool, kMaxPlayerTypes> used{};
       auto assign = [&](Player& p) {

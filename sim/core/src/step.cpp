@@ -15,7 +15,7 @@ namespace {
 
 using detail::polar_rad;
 
-// Per-leg dash effect at the start of the step (physics.md §4, incl. the v19 quirks).
+// Per-leg dash effect at the start of the step (docs/physics.md §4, incl. the v19 quirks).
 void apply_dash_effect(SimContext& ctx, Player& p) {
   if (!p.leg_l.dash && !p.leg_r.dash) return;
   ++p.counts.dash;
@@ -55,7 +55,7 @@ void apply_dash_effect(SimContext& ctx, Player& p) {
   const Vec2 vr = p.vel + ar;
   const Vec2 nv = (vl + vr) / 2.0;
   p.accel += nv - p.vel;
-  if (p.leg_l.dash) {  // the server tests the left leg twice (physics.md §4 quirk)
+  if (p.leg_l.dash) {  // the server tests the left leg twice (docs/physics.md §4 quirk)
     const double omega = (unit.dot(vl) - unit.dot(vr)) / (t.player_size * 2.0);
     const double r = detail::player_rand(ctx, p);
     p.body_next = normalize_rad(body + (1.0 + ctx.rng.uniform(-r, r)) * omega) * kRad2Deg;

@@ -1,4 +1,4 @@
-// Half time, extra time and the end of the game (physics.md §12.1).
+// Half time, extra time and the end of the game (docs/physics.md §12.1).
 #include <fullback/sim/field.h>
 #include <fullback/sim/referee.h>
 

@@ -1,4 +1,4 @@
-// Goals and the ball leaving the pitch (physics.md §12.3, §12.4), with the last toucher and the
+// Goals and the ball leaving the pitch (docs/physics.md §12.3, §12.4), with the last toucher and the
 // indirect-free-kick rule.
 #include <cmath>
 #include <cstdio>

@@ -56,7 +56,7 @@ using AttentionCommand = std::variant<std::monostate, AttentionTo, AttentionToOf
 
 /// Everything one player sends in one cycle. At most one body command, except that a v19
 /// bipedal dash may follow a kick or catch in the same cycle (the server checks leg marks
-/// only for those, protocol.md §7.1).
+/// only for those, docs/protocol.md §7.1).
 struct CommandSet {
   BodyCommand body;
   std::optional<BipedalDash> leg_dash_after_kick;

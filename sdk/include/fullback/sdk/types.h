@@ -15,7 +15,7 @@ constexpr int side_sign(Side s) { return s == Side::Right ? -1 : 1; }
 constexpr Side opposite(Side s) { return s == Side::Left ? Side::Right : s == Side::Right ? Side::Left : Side::Neutral; }
 constexpr char side_char(Side s) { return s == Side::Left ? 'l' : s == Side::Right ? 'r' : 'n'; }
 
-/// Play modes in the server's table order (protocol.md §10).
+/// Play modes in the server's table order (docs/protocol.md §10).
 enum class PlayMode : std::uint8_t {
   BeforeKickOff, TimeOver, PlayOn, KickOff_l, KickOff_r, KickIn_l, KickIn_r,
   FreeKick_l, FreeKick_r, CornerKick_l, CornerKick_r, GoalKick_l, GoalKick_r,

@@ -1,7 +1,7 @@
 #pragma once
 // The player's UDP socket (Boost.Asio). Sends NUL-terminated datagrams to the server, receives
 // with a deadline, and after init follows the server to the dedicated port its reply came from
-// (protocol.md §1). SIGINT/SIGTERM can be watched on the same event loop, so a blocking
+// (docs/protocol.md §1). SIGINT/SIGTERM can be watched on the same event loop, so a blocking
 // receive returns Stopped instead of the process dying mid-cycle.
 #include <memory>
 #include <span>

@@ -1,6 +1,6 @@
 #pragma once
 // Global positions of the 55 landmarks (53 flags + 2 goals) by the ids SeenLandmark uses
-// (protocol.md §6.1.2, the server's compiled-in defaults), and of the four field lines.
+// (docs/protocol.md §6.1.2, the server's compiled-in defaults), and of the four field lines.
 #include <array>
 #include <string_view>
 

@@ -47,7 +47,7 @@ struct Reply {
 };
 
 // ---- see -----------------------------------------------------------------------------
-/// Landmark ids follow the server's order (protocol.md §6.1.2): 0 = (f c) ... 54 = (f l b 30);
+/// Landmark ids follow the server's order (docs/protocol.md §6.1.2): 0 = (f c) ... 54 = (f l b 30);
 /// goals are 8 = (g r) and 11 = (g l). kLandmarkUnknown for the close forms (F) and (G).
 inline constexpr std::int8_t kLandmarkUnknown = -1;
 inline constexpr int kLandmarkCount = 55;
@@ -200,7 +200,7 @@ struct ChangePlayerTypeMessage {
 struct ScoreMessage { int time = 0; int our = 0; int their = 0; };
 
 // ---- coach / trainer global view -------------------------------------------------------
-/// One player of (see_global ...): global, unmirrored coordinates (protocol.md §11).
+/// One player of (see_global ...): global, unmirrored coordinates (docs/protocol.md §11).
 struct GlobalPlayer {
   std::string_view team;      ///< team name as sent (without quotes)
   int unum = 0;

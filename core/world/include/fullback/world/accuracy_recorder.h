@@ -1,6 +1,6 @@
 #pragma once
 // Compares a noisy WorldState with the fullstate truth of the same cycle and writes one CSV
-// row per compared object (issue #2 part 5). Columns:
+// row per compared object. Columns:
 //   time,kind,id,seen,ident,true_dist,pos_count,vel_count,pos_err,vel_err,body_err
 // kind: self | ball | player. id: l7 / r3 for players. seen: 1 when a see arrived this cycle.
 // ident: 1 when the WM player was matched by side and number, 0 when matched by distance.

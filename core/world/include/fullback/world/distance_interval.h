@@ -1,5 +1,5 @@
 #pragma once
-// Inverse of the server's distance quantisation (protocol.md §6.1.5, classic model):
+// Inverse of the server's distance quantisation (docs/protocol.md §6.1.5, classic model):
 // reported = Q(exp(Q(ln(d), qstep)), 0.1). Given a reported distance, the true distance lies
 // in a known interval; its centre and width drive the localisation weights.
 namespace fullback::world {

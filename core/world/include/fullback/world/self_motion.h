@@ -1,5 +1,5 @@
 #pragma once
-// The server's effect of our own last body commands (physics.md §4, §5): the dash
+// The server's effect of our own last body commands (docs/physics.md §4, §5): the dash
 // acceleration with effort and the direction rate, the turn divided by the inertia term, and
 // the neck turn. Noise-free expectations, used to dead-reckon between sightings.
 #include <fullback/sdk/commands.h>

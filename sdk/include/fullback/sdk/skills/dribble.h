@@ -18,7 +18,7 @@ struct DribbleOptions {
   double ahead = 0.55;          ///< ball's distance in front of the body centre when met again
   double angle_tolerance = 12.0;///< degrees of body error accepted before turning
   double body_margin = 0.08;    ///< ball keeps this clearance from the body on its way
-  /// Also dash in the kick cycle with a v19 two-leg dash after the kick (protocol.md §7.1 quirk: the
+  /// Also dash in the kick cycle with a v19 two-leg dash after the kick (docs/protocol.md §7.1 quirk: the
   /// server accepts leg dashes after a kick in the same cycle). Written to
   /// CommandSet::leg_dash_after_kick; needs a server/runtime that passes it on.
   bool dash_with_kick = false;

@@ -1,6 +1,6 @@
 #pragma once
 // Moving to a point: turn when the body points too far off, otherwise dash; uses the dash
-// direction (sideways, backwards, any angle) for short corrections (physics.md §4, §5.1).
+// direction (sideways, backwards, any angle) for short corrections (docs/physics.md §4, §5.1).
 #include <cstdint>
 
 #include <fullback/sdk/commands.h>

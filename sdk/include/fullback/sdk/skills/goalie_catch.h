@@ -1,5 +1,5 @@
 #pragma once
-// Goalie catch (physics.md §9): catch when the ball is catchable with the wanted probability,
+// Goalie catch (docs/physics.md §9): catch when the ball is catchable with the wanted probability,
 // in play_on (or a penalty kick), inside the own penalty area.
 #include <fullback/sdk/commands.h>
 #include <fullback/sdk/export.h>

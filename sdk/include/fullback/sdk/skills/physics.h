@@ -1,5 +1,5 @@
 #pragma once
-// Closed-form rcssserver 19 physics used by the skills (physics.md §3-§9). Everything is a pure
+// Closed-form rcssserver 19 physics used by the skills (docs/physics.md §3-§9). Everything is a pure
 // function of its arguments; velocities are the post-decay values a world model reports, so an
 // object at p with velocity v is at p + v after the next step if nothing accelerates it.
 #include <fullback/sdk/export.h>

@@ -2,7 +2,7 @@
 // Self intercept: the earliest step at which the player can have the ball inside its kickable
 // area (goalie: catchable distance in the own penalty area), by plans of waiting, dashing without
 // a turn (forward or at an angle: omni dash), turning then dashing, or turning and running
-// backwards, simulated with the player's type (physics.md §3-§5). A player frozen after a tackle
+// backwards, simulated with the player's type (docs/physics.md §3-§5). A player frozen after a tackle
 // or a foul (SelfInfo::tackle_expires / foul_charged) only drifts until the freeze ends.
 #include <cstdint>
 

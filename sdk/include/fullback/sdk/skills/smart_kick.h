@@ -1,6 +1,6 @@
 #pragma once
 // Smart kick: one to three kicks that leave the ball moving towards a target point with a given
-// first speed (physics.md §7). Intermediate kicks park the ball at a safe position inside the
+// first speed (docs/physics.md §7). Intermediate kicks park the ball at a safe position inside the
 // kickable area: clear of the kicker's body (no collision) and away from opponents.
 #include <fullback/sdk/commands.h>
 #include <fullback/sdk/export.h>

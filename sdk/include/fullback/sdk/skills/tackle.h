@@ -1,5 +1,5 @@
 #pragma once
-// Tackle: success probability at the current positions (physics.md §8.1) and the tackle
+// Tackle: success probability at the current positions (docs/physics.md §8.1) and the tackle
 // direction that sends the ball closest to a target direction (§8.2).
 #include <fullback/sdk/commands.h>
 #include <fullback/sdk/export.h>

@@ -1,5 +1,5 @@
 #pragma once
-// Turning the body towards an angle or a point, inertia-aware (physics.md §5.1).
+// Turning the body towards an angle or a point, inertia-aware (docs/physics.md §5.1).
 #include <fullback/sdk/commands.h>
 #include <fullback/sdk/export.h>
 #include <fullback/sdk/world_state.h>

@@ -1,5 +1,5 @@
 #pragma once
-// Compiled-in pitch geometry of rcssserver (physics.md §1); not server parameters.
+// Compiled-in pitch geometry of rcssserver (docs/physics.md §1); not server parameters.
 namespace fullback::sim::field {
 
 inline constexpr double kPitchLength = 105.0;

@@ -29,7 +29,7 @@ struct MatchState {
 
   int ball_holder = kNoPlayer;  ///< goalie holding the ball (free kick after a catch)
   Side kick_off_side = Side::Left;  ///< side entitled to the current/next restart (Neutral: drop ball)
-  Vec2 wind;                    ///< wind vector (physics.md §3.1), reversed at half time
+  Vec2 wind;                    ///< wind vector (docs/physics.md §3.1), reversed at half time
   double wind_rand = 0;
   RefereeState referee;
 

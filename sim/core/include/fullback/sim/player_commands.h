@@ -1,5 +1,5 @@
 #pragma once
-// Player commands with rcssserver's immediate semantics (protocol.md §7): kick, tackle, catch
+// Player commands with rcssserver's immediate semantics (docs/protocol.md §7): kick, tackle, catch
 // and move act on receipt; turn and turn_neck set angles committed at the next step; dash is
 // queued on the legs and applied at the start of the next step. `index` is the player's slot.
 #include <fullback/sdk/commands.h>

@@ -7,7 +7,7 @@
 
 namespace fullback::sim {
 
-/// sense_body / fullstate counters (protocol.md §7.4).
+/// sense_body / fullstate counters (docs/protocol.md §7.4).
 struct CommandCounters {
   int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0;
   int change_view = 0, say = 0, change_focus = 0, tackle = 0, point_to = 0;

@@ -1,5 +1,5 @@
 #pragma once
-// The automatic referees (physics.md §12). They run in rcssserver's registration order:
+// The automatic referees (docs/physics.md §12). They run in rcssserver's registration order:
 // time, ball stuck, offside, free kick, touch (goal / ball out), catch, foul. The hooks are
 // called by the commands and the collision pass; analyse() runs once per step.
 #include <fullback/sim/sim_context.h>

@@ -1,5 +1,5 @@
 #pragma once
-// What the referees remember between steps (physics.md §12), one block per referee. Plain
+// What the referees remember between steps (docs/physics.md §12), one block per referee. Plain
 // values: players are referred to by their slot index in MatchState::players.
 #include <array>
 #include <cstdint>

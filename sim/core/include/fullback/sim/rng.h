@@ -1,5 +1,5 @@
 #pragma once
-// The simulator's one random engine (physics.md §16). Owned by a Simulator and copied with it,
+// The simulator's one random engine (docs/physics.md §16). Owned by a Simulator and copied with it,
 // so a seed reproduces a match and a copied simulator continues the same random sequence.
 #include <cstdint>
 #include <random>

@@ -1,5 +1,5 @@
 #pragma once
-// The in-process simulator (issue #4 part 6): rcssserver 19 physics and referee, stepped from
+// The in-process simulator: rcssserver 19 physics and referee, stepped from
 // C++ without sockets. Copying a Simulator forks the match (state, random engine, parameters
 // shared read-only), so a test can ask "what happens if ..." on a copy.
 #include <cstdint>
@@ -41,7 +41,7 @@ class Simulator {
   bool add_player(Side side, int unum, bool goalie = false);
   void remove_player(Side side, int unum);
 
-  // ---- player commands (immediate semantics, protocol.md §7.3) -------------------------
+  // ---- player commands (immediate semantics, docs/protocol.md §7.3) -------------------------
   /// Applies a whole cycle's commands of one player in the server's order.
   CommandResult apply(Side side, int unum, const CommandSet& commands);
   CommandResult apply_body(Side side, int unum, const BodyCommand& command);
@@ -53,13 +53,13 @@ class Simulator {
   CommandResult count_say(Side side, int unum);
 
   // ---- simulation ----------------------------------------------------------------------
-  /// One server step (physics.md §2).
+  /// One server step (docs/physics.md §2).
   void step();
   /// Referee messages since the last clear_messages() (the server sends and clears them).
   std::span<const RefereeMessage> messages() const { return messages_; }
   void clear_messages() { messages_.clear(); }
 
-  // ---- trainer (protocol.md §12) -------------------------------------------------------
+  // ---- trainer (docs/protocol.md §12) -------------------------------------------------------
   /// (start): kick-off for the side whose turn it is.
   void kick_off();
   void change_mode(PlayMode mode);
@@ -77,7 +77,7 @@ class Simulator {
   std::vector<RefereeMessage> messages_;
 };
 
-/// Heterogeneous types drawn as rcssserver 19 does (physics.md §14.1), type 0 = defaults.
+/// Heterogeneous types drawn as rcssserver 19 does (docs/physics.md §14.1), type 0 = defaults.
 /// seed: player::random_seed if >= 0, otherwise fallback_seed.
 void generate_player_types(GameParams& params, std::uint64_t fallback_seed);
 

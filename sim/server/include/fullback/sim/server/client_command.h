@@ -1,5 +1,5 @@
 #pragma once
-// Typed player commands as the server receives them (protocol.md §7). Body commands reuse the
+// Typed player commands as the server receives them (docs/protocol.md §7). Body commands reuse the
 // sdk value types; the rest are server-side forms that keep what the text said (team tokens,
 // ear switches) so the server can resolve them against the registered teams.
 #include <cstdint>

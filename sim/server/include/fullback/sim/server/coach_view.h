@@ -1,5 +1,5 @@
 #pragma once
-// The global view of online coaches and the trainer (protocol.md §11): (see_global ...) and
+// The global view of online coaches and the trainer (docs/protocol.md §11): (see_global ...) and
 // the body of (ok look ...), in global unmirrored coordinates.
 #include <string_view>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Server-side parser for player datagrams: text -> typed commands (protocol.md §7).
+// Server-side parser for player datagrams: text -> typed commands (docs/protocol.md §7).
 // A datagram may hold several commands; they are returned in order up to the first one that
 // does not match the grammar, which sets `illegal` (the server executes the earlier ones and
 // then answers (error illegal_command_form)). No allocation: results go into a fixed array.

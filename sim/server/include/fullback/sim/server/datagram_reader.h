@@ -1,6 +1,6 @@
 #pragma once
 // Reads what a readable socket holds in one recvmmsg(2) instead of a recvfrom(2) per datagram
-// plus a final one that fails with EAGAIN (half of a server's receive calls before). Buffers
+// plus a final one that fails with EAGAIN (which would double the receive calls). Buffers
 // are allocated once.
 #include <netinet/in.h>
 #include <sys/socket.h>

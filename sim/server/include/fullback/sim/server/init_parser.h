@@ -1,5 +1,5 @@
 #pragma once
-// Parsers for the connection messages on the shared ports (protocol.md §2-3): player
+// Parsers for the connection messages on the shared ports (docs/protocol.md §2-3): player
 // (init ...)/(reconnect ...), online coach (init ...) and trainer (init ...). Each yields
 // either a request or the exact error token rcssserver replies with.
 #include <optional>

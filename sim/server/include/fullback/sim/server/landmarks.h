@@ -1,5 +1,5 @@
 #pragma once
-// The 55 compiled-in landmarks in the order see messages list them (protocol.md §6.1.2).
+// The 55 compiled-in landmarks in the order see messages list them (docs/protocol.md §6.1.2).
 #include <array>
 #include <string_view>
 

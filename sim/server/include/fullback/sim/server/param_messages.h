@@ -1,6 +1,6 @@
 #pragma once
 // (server_param ...), (player_param ...) and (player_type ...) as rcssserver 19 sends them
-// (protocol.md §4-5): alphabetical entries filtered by the client's protocol version, values
+// (docs/protocol.md §4-5): alphabetical entries filtered by the client's protocol version, values
 // in iostream default format, strings quoted, no spaces between entries.
 #include <fullback/sdk/params.h>
 #include <fullback/sim/server/text_buffer.h>

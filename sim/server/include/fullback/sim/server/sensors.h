@@ -1,5 +1,5 @@
 #pragma once
-// Player sensor messages built from the simulator state (protocol.md §6.1, §6.2, §6.4):
+// Player sensor messages built from the simulator state (docs/protocol.md §6.1, §6.2, §6.4):
 // see, sense_body and fullstate in the v18/v19 layout. Each writer appends one message
 // (without the NUL) to a reused buffer.
 #include <random>

@@ -1,5 +1,5 @@
 #pragma once
-// The networked rcssserver-19-compatible server (issue #4): UDP player / trainer / online
+// The networked rcssserver-19-compatible server: UDP player / trainer / online
 // coach ports, a dedicated socket per client after init, the init/reconnect/bye handshake,
 // parameter messages, sensors, synch and real-time modes, auto mode, game log and result.
 #include <atomic>
