@@ -1,8 +1,12 @@
 add_executable(match_test match_stats_test.cpp match_report_test.cpp match_runner_test.cpp rcg_reader_test.cpp
-               shot_counter_test.cpp)
+               shot_counter_test.cpp slurm_backend_test.cpp)
 target_link_libraries(match_test PRIVATE fullback_match fullback_warnings GTest::gtest_main)
 target_compile_definitions(match_test PRIVATE FAKE_SERVER="${CMAKE_CURRENT_SOURCE_DIR}/fake_server.sh"
-                           FULLBACK_MATCH_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/match")
+                           FULLBACK_MATCH_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/match"
+                           FAKE_SBATCH="${CMAKE_CURRENT_SOURCE_DIR}/fake_sbatch.sh"
+                           FAKE_SQUEUE="${CMAKE_CURRENT_SOURCE_DIR}/fake_squeue.sh"
+                           FULLBACK_MATCH_TASK="$<TARGET_FILE:fullback-match-task>")
+add_dependencies(match_test fullback-match-task)
 gtest_discover_tests(match_test)
 
 # Separate binary: it links the counting global operator new (tests/common).

@@ -40,6 +40,9 @@ options:
   --shot-margin M       metres outside the posts that still count as a shot (default 1)
   --plot-script PATH    goal-distribution plotter (default: tools/plot_goals.py next to the source)
   -h, --help            this text
+
+where the matches run (-j and --base-port are for the local backend; a Slurm task finds free
+ports from --base-port on its node):
 )";
 
 void progress_bar(const std::vector<fullback::match::MatchResult>& done, int total) {
@@ -78,7 +81,15 @@ int main(int argc, char** argv) {
       }
       return static_cast<int>(n);
     };
-    if (a == "-h" || a == "--help") { std::cout << kUsage; return 0; }
+    std::string backend_error;
+    switch (fullback::match::parse_backend_option(argc, argv, i, cfg.backend, backend_error)) {
+      case fullback::match::OptionParse::Ok: continue;
+      case fullback::match::OptionParse::Error:
+        std::fprintf(stderr, "fullback-match: %s\n", backend_error.c_str());
+        return 2;
+      case fullback::match::OptionParse::NotMine: break;
+    }
+    if (a == "-h" || a == "--help") { std::cout << kUsage << fullback::match::backend_usage(); return 0; }
     else if (a == "--left") cfg.left_cmd = value("--left");
     else if (a == "--right") cfg.right_cmd = value("--right");
     else if (a == "--left-name") cfg.left_name = value("--left-name");

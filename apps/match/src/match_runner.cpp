@@ -1,13 +1,13 @@
 #include <fullback/match/match_runner.h>
 
-#include <atomic>
+#include <fullback/match/series_backend.h>
+
 #include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -225,10 +225,11 @@ std::string read_file(const fs::path& p) {
   return ss.str();
 }
 
-MatchResult play_one(const RunnerConfig& cfg, int index, int slot) {
+}  // namespace
+
+MatchResult play_match(const RunnerConfig& cfg, int index, int port) {
   MatchResult r;
   r.index = index;
-  const int port = cfg.base_port + 10 * slot;
   const bool swapped = cfg.alternate_sides && (index % 2 == 1);
   const fs::path dir = fs::path(cfg.out_dir) / ("match_" + std::to_string(index));
   fs::create_directories(dir / "rcssconf");
@@ -300,27 +301,8 @@ MatchResult play_one(const RunnerConfig& cfg, int index, int slot) {
   return r;
 }
 
-}  // namespace
-
 std::vector<MatchResult> run_series(const RunnerConfig& cfg, const ProgressFn& progress) {
-  std::vector<MatchResult> results;
-  std::mutex mu;
-  std::atomic<int> next{0};
-  const int jobs = std::max(1, std::min(cfg.jobs, cfg.matches));
-  std::vector<std::thread> workers;
-  for (int slot = 0; slot < jobs; ++slot) {
-    workers.emplace_back([&, slot] {
-      for (int i = next++; i < cfg.matches; i = next++) {
-        MatchResult r = play_one(cfg, i, slot);
-        std::lock_guard lock(mu);
-        results.push_back(std::move(r));
-        if (progress) progress(results, cfg.matches);
-      }
-    });
-  }
-  for (auto& w : workers) w.join();
-  std::sort(results.begin(), results.end(), [](const MatchResult& a, const MatchResult& b) { return a.index < b.index; });
-  return results;
+  return make_backend(cfg.backend)->run(cfg, progress);
 }
 
 }  // namespace fullback::match

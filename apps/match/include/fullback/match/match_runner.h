@@ -1,11 +1,13 @@
 #pragma once
 // Plays a series of matches between two team start commands on fullback-sim or rcssserver,
-// several at once on separate port triples, and collects their results.
+// on this machine (several at once on separate port triples) or on a Slurm cluster (see
+// series_backend.h), and collects their results.
 #include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <fullback/match/backend_options.h>
 #include <fullback/match/match_stats.h>
 #include <fullback/match/shot_counter.h>
 
@@ -32,12 +34,22 @@ struct RunnerConfig {
   double team_exit_grace_seconds = 3.0;   ///< after the server exits, before teams are stopped
   std::string out_dir = "match-out";
   ShotOptions shots;                      ///< how shots are counted from each match's .rcg
+  /// Where the matches run (default: here, `jobs` at once). A new field above must also be
+  /// written and read by series_spec.cpp, which hands the configuration to Slurm tasks.
+  BackendOptions backend;
 };
 
 /// Called after each finished match with all results so far.
 using ProgressFn = std::function<void(const std::vector<MatchResult>& done, int total)>;
 
+/// Plays matches 0..cfg.matches-1 on cfg.backend; results sorted by index, one per match (a
+/// match that could not be played is there with valid = false and its reason). Each match
+/// writes to cfg.out_dir/match_N/ whatever the backend.
 std::vector<MatchResult> run_series(const RunnerConfig& cfg, const ProgressFn& progress);
+
+/// Plays one match (server and both teams on this machine, server ports port..port+2) into
+/// cfg.out_dir/match_<index>/ and reads its result. What every backend runs for each match.
+MatchResult play_match(const RunnerConfig& cfg, int index, int port);
 
 /// Replaces {name} placeholders; unknown placeholders are left as they are.
 std::string expand_placeholders(std::string_view cmd, std::string_view host, int port, int olcoach_port, int match,
