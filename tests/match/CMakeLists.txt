@@ -14,3 +14,12 @@ add_executable(match_alloc_test rcg_alloc_test.cpp)
 target_link_libraries(match_alloc_test PRIVATE fullback_match fullback_test_counting_new fullback_warnings GTest::gtest)
 target_compile_definitions(match_alloc_test PRIVATE FULLBACK_MATCH_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/match")
 gtest_discover_tests(match_alloc_test)
+
+# A 4-match series through a one-node Slurm cluster started on this machine, and the same on
+# the local backend (scripts/slurm-local.sh; skipped when Slurm is not installed). Label slurm:
+# not in the default CI stages.
+add_test(NAME slurm_series
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_series_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:fullback-match> $<TARGET_FILE:fullback-sim>)
+set_tests_properties(slurm_series PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900
+                     RESOURCE_LOCK fullback_match)
