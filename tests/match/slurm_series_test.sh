@@ -38,7 +38,7 @@ series=(-n 4 --half-time 5 --alternate-sides --timeout 300 --server "$sim"
         --left "$(team Alpha)" --right "$(team Beta)" --left-name Alpha --right-name Beta)
 
 start=$(date +%s)
-"$bin/fullback-match" "${series[@]}" --out "$work/slurm" --backend slurm --slurm-cpus 1 --slurm-time 00:10:00 \
+"$bin/fullback-match" "${series[@]}" --out "$work/slurm" --base-port 26100 --backend slurm --slurm-cpus 1 --slurm-time 00:10:00 \
   --slurm-poll 1
 echo "slurm backend: $(( $(date +%s) - start )) s"
 start=$(date +%s)
