@@ -2,7 +2,8 @@
 # ctest `slurm_series` (label slurm): a 4-match short series on fullback-sim through a one-node
 # Slurm cluster started on this machine (scripts/slurm-local.sh), then the same series on the
 # local backend; both must play every match and write reports of the same shape. Skipped
-# (exit 77) when Slurm is not installed. Stops everything it started, also when it fails.
+# (exit 77) when Slurm is not installed, unless FULLBACK_REQUIRE_SLURM=1 (scripts/test-slurm.sh).
+# Stops everything it started, also when it fails.
 #
 #   slurm_series_test.sh SOURCE_DIR BIN_DIR FULLBACK_SIM [WORK_DIR]
 # WORK_DIR (default: a new temporary folder, removed at the end) keeps both series' output.
@@ -12,6 +13,7 @@ src="$1"; bin="$2"; sim="$3"; keep="${4:-}"
 for b in slurmctld slurmd munged sbatch squeue; do
   if ! command -v "$b" >/dev/null 2>&1 && [ ! -x "/usr/sbin/$b" ]; then
     echo "SKIP: Slurm is not installed ($b missing; apt-get install slurm-wlm munge)"
+    [ "${FULLBACK_REQUIRE_SLURM:-0}" = 1 ] && exit 1  # scripts/test-slurm.sh: a failure there
     exit 77
   fi
 done
