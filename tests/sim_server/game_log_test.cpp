@@ -48,8 +48,8 @@ TEST_P(GameLogVersions, Layout) {
   EXPECT_EQ(lines[21], "(playmode 7 play_on)");
   EXPECT_EQ(lines[22], "(team 7 TeamA TeamB 1 0)");
   const std::string first = version == 6
-      ? "(show 7 ((b) 0 0 0 0) ((l 1) 0 0x3 -50 0 0 0 0 0 (v h 120) (fp 0 0) (s 8000 1 1 130600) (c 3 0 0 0 0 0 0 0 0 0 0 0)) ((l 2) 0 0 -6 -37"
-      : "(show 7 ((b) 0 0 0 0) ((l 1) 0 0x3 -50 0 0 0 0 0 (v h 120) (s 8000 1 1 130600) (c 3 0 0 0 0 0 0 0 0 0 0)) ((l 2) 0 0 -6 -37";
+      ? "(show 7 ((b) 0 0 0 0) ((l 1) 0 0x9 -50 0 0 0 0 0 (v h 120) (fp 0 0) (s 8000 1 1 130600) (c 3 0 0 0 0 0 0 0 0 0 0 0)) ((l 2) 0 0 -6 -37"
+      : "(show 7 ((b) 0 0 0 0) ((l 1) 0 0x9 -50 0 0 0 0 0 (v h 120) (s 8000 1 1 130600) (c 3 0 0 0 0 0 0 0 0 0 0)) ((l 2) 0 0 -6 -37";
   EXPECT_EQ(lines[23].rfind(first, 0), 0u) << lines[23];
   const auto items = testing::top_level_items(lines[23]);
   EXPECT_EQ(items.size(), 23u);

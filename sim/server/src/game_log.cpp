@@ -7,8 +7,8 @@
 namespace fullback::sim::server {
 namespace {
 
-// Player state bits of the monitor protocol.
-constexpr unsigned kStand = 0x1, kGoalie = 0x2, kKick = 0x4, kBallCollide = 0x400,
+// Player state bits of the monitor protocol (rcssserver types.h: KICK 0x2, GOALIE 0x8).
+constexpr unsigned kStand = 0x1, kKick = 0x2, kGoalie = 0x8, kBallCollide = 0x400,
                    kPlayerCollide = 0x800, kTackle = 0x1000, kPostCollide = 0x10000,
                    kFoulCharged = 0x20000, kYellow = 0x40000, kRed = 0x80000;
 
