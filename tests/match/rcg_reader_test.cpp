@@ -140,6 +140,15 @@ TEST(RcgReader, ParsesUlg5AndUlg6PlayerVariants) {
   EXPECT_DOUBLE_EQ(r11.vx, 0.1);
   EXPECT_EQ(r11.kick_count, 4);
   EXPECT_EQ(r11.tackle_count, 5);
+  // What a replay shows: body, neck, view and stamina.
+  EXPECT_DOUBLE_EQ(r11.body, 45);
+  EXPECT_DOUBLE_EQ(r11.neck, 0);
+  EXPECT_DOUBLE_EQ(r11.view_width, 180);
+  EXPECT_TRUE(r11.view_low);
+  EXPECT_DOUBLE_EQ(r11.stamina, 7000);
+  EXPECT_DOUBLE_EQ(l1.view_width, 90);
+  EXPECT_FALSE(l1.view_low);
+  EXPECT_DOUBLE_EQ(l1.stamina, 8000);
 }
 
 TEST(RcgReader, SkipsGarbageAndTruncatedLinesAndKeepsTheRest) {

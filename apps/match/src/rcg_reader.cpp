@@ -161,6 +161,8 @@ bool RcgParser::parse_player_type(std::string_view line) {
   if (!find_param(line, "id", id) || id < 0 || id > 1000) return false;
   find_param(line, "player_size", t.player_size);
   find_param(line, "kickable_margin", t.kickable_margin);
+  find_param(line, "player_speed_max", t.player_speed_max);
+  find_param(line, "stamina_inc_max", t.stamina_inc_max);
   handler_.on_player_type(static_cast<int>(id), t);
   return true;
 }
@@ -205,9 +207,11 @@ bool RcgParser::parse_show(std::string_view line) {
     if (!c.expect('(') || !c.token(side_tok) || !c.integer(unum) || !c.expect(')')) return false;
     if ((side_tok != "l" && side_tok != "r") || unum < 1 || unum > 11) return false;
     RcgPlayer& p = s.players[RcgShow::slot(side_tok == "l" ? RcgSide::Left : RcgSide::Right, unum)];
-    double body = 0, neck = 0;
+    p.view_width = 0;
+    p.view_low = false;
+    p.stamina = -1;
     if (!c.integer(p.type) || !c.state(p.state) || !c.number(p.x) || !c.number(p.y) || !c.number(p.vx) ||
-        !c.number(p.vy) || !c.number(body) || !c.number(neck))
+        !c.number(p.vy) || !c.number(p.body) || !c.number(p.neck))
       return false;
     if (c.peek() != '(') {  // the point-to target, only while the arm points
       double px = 0, py = 0;
@@ -232,7 +236,20 @@ bool RcgParser::parse_show(std::string_view line) {
         p.kick_count = n[0];
         p.tackle_count = n[8];
         counts = true;
-      } else if (!c.skip_group()) {  // (v h 90), (fp ...), (s ...), (f side unum)
+      } else if (name == "v") {  // (v h 90): view quality and width
+        c = look;
+        std::string_view quality;
+        if (!c.token(quality) || !c.number(p.view_width) || !c.expect(')')) return false;
+        p.view_low = quality == "l";
+      } else if (name == "s") {  // (s stamina effort recovery [capacity])
+        c = look;
+        if (!c.number(p.stamina)) return false;
+        while (c.peek() != ')' && !c.at_end()) {
+          double more = 0;
+          if (!c.number(more)) return false;
+        }
+        if (!c.expect(')')) return false;
+      } else if (!c.skip_group()) {  // (fp ...), (f side unum)
         return false;
       }
     }

@@ -22,10 +22,13 @@ struct RcgParams {
   double kickable_margin = 0.7;  ///< default type
 };
 
-/// One heterogeneous player type: the sizes that make its kickable area.
+/// One heterogeneous player type: the sizes that make its kickable area, and the two numbers a
+/// replay shows for it.
 struct RcgPlayerType {
   double player_size = 0.3;
   double kickable_margin = 0.7;
+  double player_speed_max = 1.05;
+  double stamina_inc_max = 45;
 };
 
 enum class RcgSide : std::uint8_t { Left, Right };
@@ -35,6 +38,11 @@ struct RcgPlayer {
   int type = 0;
   unsigned state = 0;     ///< monitor state bits (0 = not on the field)
   double x = 0, y = 0, vx = 0, vy = 0;
+  double body = 0;        ///< global body direction, degrees
+  double neck = 0;        ///< relative to the body, degrees
+  double view_width = 0;  ///< visible angle of `(v h|l W)`, degrees; 0 when absent
+  bool view_low = false;  ///< low view quality
+  double stamina = -1;    ///< first number of `(s ...)`; -1 when absent
   int kick_count = 0;     ///< first number of `(c ...)`
   int tackle_count = 0;   ///< ninth number of `(c ...)`
 };
