@@ -7,6 +7,7 @@
 //
 //   fullback-team --team config/teams/starter.toml [--host H] [--port P] [--team-name N] [-n NUM]
 //                 [--player PATH] [--coach PATH] [--no-coach] [--interval-ms MS] [--dry-run]
+//                 [--belief-log DIR]
 //                 [-- extra player args]
 #include <signal.h>
 #include <sys/wait.h>
@@ -31,6 +32,7 @@ namespace fs = std::filesystem;
 struct Options {
   fs::path team_file;
   std::string host, team_name, player, coach;
+  std::string belief_log;  ///< non-empty: every player records its beliefs there (--belief-log)
   bool no_coach = false;
   int port = 0;
   int coach_port = 0;  ///< 0: --port + 2, else the team file's [server] coach_port
@@ -43,12 +45,13 @@ struct Options {
 int usage(std::ostream& os, int code) {
   os << "usage: fullback-team --team FILE [--host H] [--port P] [--team-name N] [-n NUM]\n"
         "                     [--player PATH] [--coach PATH] [--coach-port P] [--no-coach]\n"
-        "                     [--interval-ms MS] [--dry-run] [-- player args...]\n"
+        "                     [--interval-ms MS] [--belief-log DIR] [--dry-run] [-- player args...]\n"
         "  Starts the first NUM players (default 11) of the team file, goalie first, then the online\n"
         "  coach (fullback-coach; not with --no-coach or [coach] enabled = false). --host, --port\n"
         "  and --team-name override the team file (the coach then uses port + 2 unless --coach-port\n"
         "  says otherwise, e.g. for a server whose ports the system chose). --dry-run prints the\n"
-        "  commands only.\n";
+        "  commands only. --belief-log DIR has every player record its world model each cycle\n"
+        "  (DIR/<team>-<unum>.belief, for fullback-replay --beliefs DIR).\n";
   return code;
 }
 
@@ -119,6 +122,7 @@ int main(int argc, char** argv) {
     else if (a == "--coach-port") { if (!parse_int(value(), o.coach_port) || o.coach_port <= 0) return usage(std::cerr, 2); }
     else if (a == "--interval-ms") { if (!parse_int(value(), o.interval_ms)) return usage(std::cerr, 2); }
     else if (a == "--dry-run") o.dry_run = true;
+    else if (a == "--belief-log") o.belief_log = value();
     else if (a == "--help") return usage(std::cout, 0);
     else if (a == "--") { o.extra.assign(argv + i + 1, argv + argc); break; }
     else { std::cerr << "fullback-team: unknown argument '" << a << "'\n"; return usage(std::cerr, 2); }
@@ -183,6 +187,11 @@ int main(int argc, char** argv) {
       std::error_code ec;
       fs::create_directories(cfg.log_dir, ec);
       args.insert(args.end(), {"--log-dir", cfg.log_dir.string(), "--log-level", cfg.log_level});
+    }
+    if (!o.belief_log.empty()) {
+      std::error_code ec;
+      fs::create_directories(o.belief_log, ec);
+      args.insert(args.end(), {"--belief-log", o.belief_log});
     }
     args.insert(args.end(), o.extra.begin(), o.extra.end());
     const pid_t pid = launch(args);

@@ -11,6 +11,7 @@ add_library(fullback_world STATIC
   src/world_model.cpp
   src/fullstate_world_model.cpp
   src/accuracy_recorder.cpp
+  src/belief_recorder.cpp
 )
 add_library(Fullback::world ALIAS fullback_world)
 set_target_properties(fullback_world PROPERTIES POSITION_INDEPENDENT_CODE ON)

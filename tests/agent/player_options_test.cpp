@@ -30,7 +30,7 @@ TEST(PlayerOptions, Defaults) {
 TEST(PlayerOptions, AllOptions) {
   const auto p = parse({"--host", "localhost", "--port=7000", "--team", "Red_1", "--goalie", "--version", "18",
                         "--log-level", "debug", "--log-dir", "/tmp/x", "--team-config", "team.toml", "--reconnect", "4",
-                        "--server-wait", "2.5", "--wm-accuracy-dir", "/tmp/acc"});
+                        "--server-wait", "2.5", "--wm-accuracy-dir", "/tmp/acc", "--belief-log", "/tmp/bel"});
   ASSERT_EQ(p.outcome, ParsedOptions::Outcome::Run) << p.error;
   EXPECT_EQ(p.options.host, "localhost");
   EXPECT_EQ(p.options.port, 7000);
@@ -41,6 +41,7 @@ TEST(PlayerOptions, AllOptions) {
   EXPECT_EQ(p.options.log_dir, "/tmp/x");
   EXPECT_EQ(p.options.team_config, "team.toml");
   EXPECT_EQ(p.options.wm_accuracy_dir, "/tmp/acc");
+  EXPECT_EQ(p.options.belief_log_dir, "/tmp/bel");
   EXPECT_EQ(p.options.reconnect_unum, 4);
   EXPECT_DOUBLE_EQ(p.options.server_wait_seconds, 2.5);
 }
@@ -91,6 +92,6 @@ TEST(PlayerOptions, ErrorsNameTheOption) {
 TEST(PlayerOptions, UsageMentionsEveryOption) {
   const std::string u = fullback::agent::player_usage("fullback-player");
   for (const char* o : {"--host", "--port", "--team", "--goalie", "--coach", "--reconnect", "--version", "--log-level",
-                        "--log-dir", "--team-config", "--wm-accuracy-dir", "--help"})
+                        "--log-dir", "--team-config", "--wm-accuracy-dir", "--belief-log", "--help"})
     EXPECT_NE(u.find(o), std::string::npos) << o;
 }

@@ -5,6 +5,7 @@ add_executable(world_test
   world_model_test.cpp
   fullstate_world_model_test.cpp
   accuracy_test.cpp
+  belief_recorder_test.cpp
   replay_test.cpp
 )
 target_link_libraries(world_test PRIVATE fullback_world fullback_wm_replay fullback_warnings GTest::gtest_main)

@@ -6,6 +6,9 @@
 #include <fullback/world/fullstate_world_model.h>
 #include <fullback/test/counting_new.h>
 #include <fullback/world/world_model.h>
+#include <fullback/world/belief_recorder.h>
+
+#include <filesystem>
 
 namespace fullback {
 namespace {
@@ -36,6 +39,27 @@ TEST(WorldAllocations, NoneOnceWarm) {
   }
   EXPECT_EQ(during, 0);
   EXPECT_TRUE(wm.state().valid);
+}
+
+// Recording beliefs each cycle (--belief-log) allocates nothing once the file is open, flushes
+// included.
+TEST(WorldAllocations, BeliefRecordsNone) {
+  const auto path = std::filesystem::temp_directory_path() / "world_alloc_test.belief";
+  world::BeliefRecorder rec;
+  ASSERT_EQ(rec.open(path.string(), Side::Left, 3, "T"), "");
+  WorldState w;
+  w.self.side = Side::Left;
+  w.player_count = kMaxPlayers;
+  const long before = fullback::test::new_calls();
+  for (int i = 0; i < 2000; ++i) {
+    w.time = i;
+    rec.record(w, 0);
+  }
+  const long during = fullback::test::new_calls() - before;
+  EXPECT_GE(rec.flushes(), 1);
+  EXPECT_EQ(during, 0);
+  rec.close();
+  std::filesystem::remove(path);
 }
 
 }  // namespace

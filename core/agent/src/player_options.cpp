@@ -101,6 +101,9 @@ ParsedOptions parse_player_options(std::span<const std::string_view> args) {
     } else if (name == "--wm-accuracy-dir") {
       if (!take(v) || v.empty()) return fail("--wm-accuracy-dir needs a directory");
       o.wm_accuracy_dir = std::string(v);
+    } else if (name == "--belief-log") {
+      if (!take(v) || v.empty()) return fail("--belief-log needs a directory");
+      o.belief_log_dir = std::string(v);
     } else if (name == "--team-config") {
       if (!take(v) || v.empty()) return fail("--team-config needs a file");
       o.team_config = std::string(v);
@@ -143,6 +146,8 @@ std::string player_usage(std::string_view program) {
       --team-config FILE  team configuration for a configured decision maker
       --wm-accuracy-dir DIR  with fullstate on, write the world model's per-cycle error
                           against the fullstate truth to DIR/<team>-<unum>.wm.csv
+      --belief-log DIR    write what the world model believes each cycle (ball, players,
+                          their counts) to DIR/<team>-<unum>.belief for fullback-replay --beliefs
       --server-wait SEC   give up when the server is silent this long (default 5)
       --init-attempts N   init datagrams to send before giving up (default 5)
       --init-timeout SEC  wait per init attempt (default 1)

@@ -16,6 +16,7 @@
 #include <fullback/protocol/decoder.h>
 #include <fullback/protocol/encoder.h>
 #include <fullback/world/accuracy_recorder.h>
+#include <fullback/world/belief_recorder.h>
 #include <fullback/world/fullstate_world_model.h>
 #include <fullback/world/world_model.h>
 
@@ -47,6 +48,7 @@ struct PlayerSession::Impl {
   RunSummary summary;
   std::ofstream accuracy_csv;
   std::optional<world::AccuracyRecorder> accuracy;  // WM vs FWM each decision, when asked for
+  world::BeliefRecorder beliefs;                     // the WM each decision, for the replay
 
   Side side = Side::Neutral;
   int unum = 0;
@@ -91,6 +93,7 @@ struct PlayerSession::Impl {
 
   int finish(int code) {
     dm.on_exit();
+    beliefs.close();
     summary.cycles = timing.decisions();
     summary.missed = timing.missed();
     summary.late = timing.late();
@@ -273,6 +276,8 @@ struct PlayerSession::Impl {
     wm.prepare_decision();
     if (fwm.has_data()) fwm.prepare_decision();
     if (accuracy && fwm.has_data()) accuracy->record(wm.state(), fwm.state(), wm.state().self.pos_count == 0);
+    // No predictor reports a receiver to the session yet: 0 keeps the column for when one does.
+    if (beliefs.is_open()) beliefs.record(wm.state(), 0);
     if (log.enabled(LogLevel::Debug)) {
       const WorldState& w = wm.state();
       log.write(LogLevel::Debug, "world", "%s valid=%d mode=%s self=(%.2f,%.2f) body=%.1f neck=%.1f count=%d stamina=%.0f "
@@ -385,6 +390,10 @@ struct PlayerSession::Impl {
       accuracy_csv.open(path);
       if (accuracy_csv) accuracy.emplace(accuracy_csv);
       else console(LogLevel::Warn, "%s", "cannot write the accuracy file " + path);
+    }
+    if (!opt.belief_log_dir.empty()) {
+      const std::string path = opt.belief_log_dir + "/" + opt.team + "-" + std::to_string(unum) + ".belief";
+      if (const std::string err = beliefs.open(path, side, unum, opt.team); !err.empty()) console(LogLevel::Warn, "%s", err);
     }
     log.write(LogLevel::Info, "system", "connected as %c %d (%s), server port %d", side_char(side), unum,
               opt.goalie ? "goalie" : "player", client.peer_port());
