@@ -7,7 +7,9 @@
 # SYNCH (true/false, default true), PLAYERS (per team, default 11), OUT (log dir, default a
 # temp dir), LEFT/RIGHT (team names), SERVER_ARGS (extra server::name=value options),
 # LEFT_ARGS/RIGHT_ARGS (extra fullback-player options for each team, e.g. --team-config FILE),
-# COACH (true/false, default true: each team's online coach, fullback-coach when it is built).
+# COACH (true/false, default true: each team's online coach, fullback-coach when it is built),
+# BELIEFS (true/false, default true: players record their world model in OUT/beliefs, and the
+# replay OUT/match.html, written by fullback-replay when it is built, draws it).
 set -uo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -21,6 +23,7 @@ left="${LEFT:-FullbackL}"
 right="${RIGHT:-FullbackR}"
 coach_arg=()
 [ "${COACH:-true}" = true ] && coach_arg=(--coach)
+belief_arg=()
 
 player="$build/bin/fullback-player"
 [ -x "$player" ] || player="$(find "$build" -name fullback-player -type f -perm -u+x 2>/dev/null | head -1)"
@@ -51,6 +54,10 @@ fi
 
 out="${OUT:-$(mktemp -d "${TMPDIR:-/tmp}/fullback-match.XXXXXX")}"
 mkdir -p "$out/conf"
+if [ "${BELIEFS:-true}" = true ]; then
+  mkdir -p "$out/beliefs"
+  belief_arg=(--belief-log "$out/beliefs")
+fi
 echo "play-match: $kind ($server), ${half}s halves, synch_mode=$synch, logs in $out"
 
 # rcssserver creates its config files in RCSS_CONF_DIR: a fresh one per run (fixtures-howto.md §1).
@@ -67,10 +74,10 @@ trap 'kill -INT $server_pid 2>/dev/null' INT TERM
 
 # Wait for the server's player port to take datagrams before the teams come.
 sleep 0.5
-"$here/start-team.sh" -p "$port" -t "$left" -n "$players" -b "$player" -l "$out/left" "${coach_arg[@]}" ${LEFT_ARGS:-} >"$out/left.out" 2>&1 &
+"$here/start-team.sh" -p "$port" -t "$left" -n "$players" -b "$player" -l "$out/left" "${coach_arg[@]}" "${belief_arg[@]}" ${LEFT_ARGS:-} >"$out/left.out" 2>&1 &
 left_pid=$!
 sleep 1.5   # the left team connects first and gets side l
-"$here/start-team.sh" -p "$port" -t "$right" -n "$players" -b "$player" -l "$out/right" "${coach_arg[@]}" ${RIGHT_ARGS:-} >"$out/right.out" 2>&1 &
+"$here/start-team.sh" -p "$port" -t "$right" -n "$players" -b "$player" -l "$out/right" "${coach_arg[@]}" "${belief_arg[@]}" ${RIGHT_ARGS:-} >"$out/right.out" 2>&1 &
 right_pid=$!
 
 wait "$server_pid"
@@ -91,4 +98,15 @@ if [ -z "$score" ]; then
 fi
 set -- $score
 echo "Final score: $left $1 - $2 $right"
-[ -f "$out/match.rcg" ] && echo "Game log: $out/match.rcg"
+[ -f "$out/match.rcg" ] || exit 0
+echo "Game log: $out/match.rcg"
+replay="$build/bin/fullback-replay"
+if [ -x "$replay" ]; then
+  beliefs=()
+  [ "${#belief_arg[@]}" -gt 0 ] && beliefs=(--beliefs "$out/beliefs")
+  if "$replay" "$out/match.rcg" -o "$out/match.html" "${beliefs[@]}" -q; then
+    echo "Replay: $out/match.html (open it in a browser; click a player to see what he believed)"
+  fi
+else
+  echo "play-match: no replay (fullback-replay is not built in $build)"
+fi

@@ -2,10 +2,14 @@
 // and a note where a cut-off log stops.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include <fullback/replay/match_replays.h>
 #include <fullback/replay/replay_page.h>
 
 namespace fullback::replay {
@@ -61,6 +65,35 @@ TEST(ReplayPage, ACutOffLogGetsANoteWithTheLastCycle) {
   EXPECT_NE(note.find("cut off"), std::string::npos) << note;
   EXPECT_NE(note.find("591"), std::string::npos) << note;
   EXPECT_NE(page_of(log).find("cut off"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fullback::replay
+
+namespace fullback::replay {
+namespace {
+
+TEST(MatchReplays, PageBesideTheLogAndGoalLinksToTheirCycles) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("match_replays_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "match_3");
+  const MatchReplay ok = write_match_replay(3, fs::path(FULLBACK_MATCH_TEST_DATA) / "fullback_sim_goal.rcg",
+                                            dir / "match_3" / "match_3.html");
+  ASSERT_EQ(ok.error, "");
+  EXPECT_TRUE(fs::exists(ok.page));
+  ASSERT_EQ(ok.goals.size(), 1u);
+  EXPECT_EQ(ok.goals[0].cycle, 173);
+  EXPECT_EQ(ok.goals[0].side, 'l');
+  const MatchReplay bad = write_match_replay(4, dir / "missing.rcg", dir / "match_4.html");
+  EXPECT_TRUE(bad.page.empty());
+  EXPECT_NE(bad.error.find("missing.rcg"), std::string::npos) << bad.error;
+  std::ostringstream md;
+  write_replay_links(md, {ok, bad}, dir);
+  const std::string text = md.str();
+  EXPECT_NE(text.find("- match 3: [replay](match_3/match_3.html), goals: [l 173](match_3/match_3.html#t=173)"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("- match 4: no replay ("), std::string::npos) << text;
+  fs::remove_all(dir);
 }
 
 }  // namespace

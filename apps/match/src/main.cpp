@@ -11,6 +11,7 @@
 
 #include <fullback/match/match_report.h>
 #include <fullback/match/match_runner.h>
+#include <fullback/replay/match_replays.h>
 
 namespace {
 
@@ -39,6 +40,8 @@ options:
   --out DIR             output directory (default match-out)
   --shot-margin M       metres outside the posts that still count as a shot (default 1)
   --plot-script PATH    goal-distribution plotter (default: tools/plot_goals.py next to the source)
+  --no-replay           no replay page per match (default: OUT/match_N/match_N.html, linked
+                        from summary.md with each goal's cycle, match_N.html#t=CYCLE)
   -h, --help            this text
 )";
 
@@ -59,6 +62,7 @@ int main(int argc, char** argv) {
   fullback::match::RunnerConfig cfg;
   cfg.server = "fullback-sim";
   std::string plot_script = FULLBACK_SOURCE_DIR "/tools/plot_goals.py";
+  bool replays = true;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
     auto value = [&](const char* what) -> std::string {
@@ -95,6 +99,7 @@ int main(int argc, char** argv) {
     else if (a == "--min-players") cfg.min_players = integer("--min-players");
     else if (a == "--out") cfg.out_dir = value("--out");
     else if (a == "--plot-script") plot_script = value("--plot-script");
+    else if (a == "--no-replay") replays = false;
     else if (a == "--shot-margin") {
       const std::string v = value("--shot-margin");
       char* end = nullptr;
@@ -122,13 +127,26 @@ int main(int argc, char** argv) {
 
   fullback::match::write_console_table(std::cout, info, summary);
   const std::filesystem::path out(cfg.out_dir);
+  // A browser replay beside each game log (the runner names them OUT/match_N/match_N.rcg).
+  std::vector<fullback::replay::MatchReplay> pages;
+  if (replays) {
+    for (const auto& r : results) {
+      const std::string name = "match_" + std::to_string(r.index);
+      const std::filesystem::path rcg = out / name / (name + ".rcg");
+      if (!std::filesystem::exists(rcg)) continue;
+      pages.push_back(fullback::replay::write_match_replay(r.index, rcg, out / name / (name + ".html")));
+      if (!pages.back().error.empty()) std::fprintf(stderr, "fullback-match: replay: %s\n", pages.back().error.c_str());
+    }
+  }
   {
     std::ofstream json(out / "summary.json");
     fullback::match::write_json(json, info, summary, results);
     std::ofstream md(out / "summary.md");
     fullback::match::write_markdown(md, info, summary);
+    fullback::replay::write_replay_links(md, pages, out);
   }
   std::cout << "reports: " << (out / "summary.json").string() << ", " << (out / "summary.md").string() << '\n';
+  if (!pages.empty()) std::cout << "replays: " << (out / "match_N" / "match_N.html").string() << " (linked from summary.md)\n";
   if (std::filesystem::exists(plot_script) && std::filesystem::exists("/usr/bin/python3")) {
     const std::string cmd = "/usr/bin/python3 '" + plot_script + "' '" + (out / "summary.json").string() + "' '" +
                             (out / "goals.png").string() + "'";
