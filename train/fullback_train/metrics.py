@@ -98,7 +98,10 @@ def baselines(train, test):
             c = ytr[mtr].mean(0)
             b["training mean direction"] = float(angle_error_deg(np.degrees(np.arctan2(c[1], c[0])), truth).mean())
         if "holder_body_deg" in hints:
-            b["holder's body direction"] = float(angle_error_deg(hints["holder_body_deg"][m], truth).mean())
+            body = np.asarray(hints["holder_body_deg"], np.float64)[m]
+            known = np.isfinite(body)       # rows where the holder's body direction is unknown do not count
+            if known.any():
+                b["holder's body direction"] = float(angle_error_deg(body[known], truth[known]).mean())
     out["first_kick_angle"] = b
     y, m = te["first_kick_speed"]
     ytr, mtr = tr["first_kick_speed"]

@@ -35,6 +35,13 @@ class TrainConfig:
         d["hidden"] = list(self.hidden)
         return d
 
+    def identity(self):
+        """What defines the net a run makes: everything but the time budget and the threads
+        (a resumed or reused run may have had another budget)."""
+        d = self.to_dict()
+        del d["max_seconds"], d["threads"]
+        return d
+
 
 class InputScaler:
     """x' = (x - shift) * scale on the schema-normalised features, from the training rows.
@@ -42,12 +49,15 @@ class InputScaler:
     it is dropped from the first layer while training (the exporter writes zero weights)."""
 
     def __init__(self, x):
-        x = np.asarray(x, np.float64)
-        self.shift = np.nan_to_num(np.nanmean(x, 0)) if len(x) else np.zeros(x.shape[1])
-        std = np.nan_to_num(np.nanstd(x, 0))
+        x = np.nan_to_num(np.asarray(x, np.float32))
+        if len(x):
+            shift = x.mean(0, dtype=np.float64)
+            std = x.std(0, dtype=np.float64)
+        else:
+            shift = std = np.zeros(x.shape[1])
         self.used = std > 1e-7
         self.scale = np.where(self.used, 1.0 / np.where(self.used, std, 1.0), 0.0)
-        self.shift = np.where(self.used, self.shift, 0.0)
+        self.shift = np.where(self.used, shift, 0.0)
 
     def transform(self, x):
         """Only the used columns, scaled, float32 (what the trainable net sees)."""
@@ -169,7 +179,7 @@ def fit(train, val, heads, config, checkpoint=None, progress=None):
     history, best, best_state, epoch, seconds, stale = [], math.inf, None, 0, 0.0, 0
     if checkpoint and os.path.exists(checkpoint):
         state = torch.load(checkpoint)
-        if state.get("config") == config.to_dict() and state.get("n_in") == xt.shape[1]:
+        if state.get("config") == config.identity() and state.get("n_in") == xt.shape[1]:
             net.load_state_dict(state["net"])
             opt.load_state_dict(state["opt"])
             history, best, best_state = state["history"], state["best"], state["best_state"]
@@ -208,7 +218,7 @@ def fit(train, val, heads, config, checkpoint=None, progress=None):
         seconds += time.monotonic() - start
         if checkpoint:
             tmp = checkpoint + ".tmp"
-            torch.save({"config": config.to_dict(), "n_in": xt.shape[1], "net": net.state_dict(),
+            torch.save({"config": config.identity(), "n_in": xt.shape[1], "net": net.state_dict(),
                         "opt": opt.state_dict(), "history": history, "best": best,
                         "best_state": best_state, "epoch": epoch, "seconds": seconds,
                         "stale": stale, "torch_rng": torch.get_rng_state()}, tmp)

@@ -2,7 +2,8 @@
 each resumable (checkpoint.pt during training, result.json when done)."""
 import json
 import os
-from dataclasses import asdict
+import time
+from dataclasses import asdict, replace
 
 import numpy as np
 import torch
@@ -99,15 +100,26 @@ def finished(run_dir, config, fp):
         return None
     with open(path) as f:
         r = json.load(f)
-    return r if r.get("config") == config.to_dict() and r.get("data") == fp else None
+    if not r.get("config") or r.get("data") != fp:
+        return None
+    stored = TrainConfig(**{**r["config"], "hidden": tuple(r["config"]["hidden"])})
+    return r if stored.identity() == config.identity() else None
 
 
-def run_table6(source, out_dir, sortings, worlds, config, log=None):
-    """{(world, sorting): result} for every pair (skipping those already done)."""
+def run_table6(source, out_dir, sortings, worlds, config, log=None, budget_seconds=0.0, clock=time.monotonic):
+    """{(world, sorting): result} for every pair (skipping those already done).
+    `budget_seconds` (0: none): the whole plan's time; each net not started gets an equal
+    share of what is left (and at most config.max_seconds when that is set)."""
     plan = [(w, s) for w in worlds for s in sortings]
     progress = Progress(len(plan), config.max_epochs, config.max_seconds, write=log)
     results = {}
+    start, base = clock(), config
     for i, (world, sorting) in enumerate(plan):
+        if budget_seconds:
+            share = max(1.0, (budget_seconds - (clock() - start)) / (len(plan) - i))
+            limit = min(share, base.max_seconds) if base.max_seconds else share
+            config = replace(base, max_seconds=limit)
+            progress.max_seconds = limit
         name = run_name(world, sorting)
         progress.begin(i, name)
         data = source.load(sorting, world)

@@ -129,3 +129,30 @@ class ProgressEstimate(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class Budget(unittest.TestCase):
+    def test_each_net_gets_a_share_of_what_is_left(self):
+        seen = []
+
+        class Source(synthetic.SyntheticSource):
+            def load(self, sorting, world):
+                now[0] += 10.0                     # every load "takes" 10 s
+                return super().load(sorting, world)
+
+        now = [0.0]
+        import fullback_train.pipeline as P
+        real = P.train_one
+
+        def spy(data, run_dir, config, progress=None, **kw):
+            seen.append(config.max_seconds)
+            return real(data, run_dir, config, progress, **kw)
+        P.train_one = spy
+        try:
+            with tempfile.TemporaryDirectory() as out:
+                run_table6(Source(rows=600, features=24), out, ["unum", "x"], ["noisy"],
+                           TrainConfig(hidden=(4,), max_epochs=1), log=lambda *_: None,
+                           budget_seconds=100.0, clock=lambda: now[0])
+        finally:
+            P.train_one = real
+        self.assertEqual(seen, [100.0 / 2, 90.0 / 1])   # the loads are part of the budget
