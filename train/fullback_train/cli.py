@@ -86,9 +86,9 @@ def model_card(result, source_desc):
     return "\n".join(lines) + "\n"
 
 
-def main(argv=None):
+def main(argv=None, source=None):
+    """`source`: a stand-in for the dataset (tests); by default DATA read by DatasetSource."""
     args = parse(sys.argv[1:] if argv is None else argv)
-    from .source import DatasetSource
     start = time.monotonic()
     cfg = config_from(args)
     sortings = [s for s in args.sortings.split(",") if s]
@@ -101,10 +101,12 @@ def main(argv=None):
             sys.exit(f"fullback_train: unknown world '{w}' (noisy or fullstate)")
     skip = set(x for x in args.skip.split(",") if x)
     os.makedirs(args.out, exist_ok=True)
-    try:
-        source = DatasetSource(args.data, max_matches=args.max_matches)
-    except (OSError, ValueError) as e:
-        sys.exit(f"fullback_train: {e}")
+    if source is None:
+        from .source import DatasetSource
+        try:
+            source = DatasetSource(args.data, max_matches=args.max_matches)
+        except (OSError, ValueError) as e:
+            sys.exit(f"fullback_train: {e}")
     log = lambda text: print(text, file=sys.stderr, flush=True)
     log(f"fullback_train: {source.describe()}; nets {cfg.hidden}, batch {cfg.batch}, "
         f"<= {cfg.max_epochs} epochs, budget {cfg.max_seconds or 'none'} s per net")

@@ -68,7 +68,8 @@ class Table6(unittest.TestCase):
     def test_markdown_in_the_paper_layout(self):
         path = os.path.join(self.out, "table6.md")
         report.write_markdown(path, self.results, "preface line")
-        text = open(path).read()
+        with open(path) as f:
+            text = f.read()
         for title in ("Category", "Unum in Passes", "Index in Passes", "Description", "TargetPosition",
                       "FirstKickAngle", "FirstKickSpeed"):
             self.assertIn(f"| {title} (", text)
@@ -81,7 +82,8 @@ class Table6(unittest.TestCase):
     def test_csv_has_ours_paper_baseline_and_fwm_columns(self):
         path = os.path.join(self.out, "table6.csv")
         report.write_csv(path, self.results)
-        rows = list(csv.reader(open(path)))
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
         self.assertEqual(rows[0][:7], ["prediction", "type", "unit", "X_FK", "X_FK (paper)", "Unum", "Unum (paper)"])
         self.assertEqual(rows[0][-2:], ["FWM X_FK", "FWM Unum"])
         self.assertEqual(len(rows), 10)
