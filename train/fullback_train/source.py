@@ -40,25 +40,68 @@ class DatasetSource:
         self.labels_raw = {k: np.asarray(v)[self.keep] for k, v in labels.items()}
         self.has_truth = any(f.truth for f in self.ds.files)
         self.truth_rows = np.concatenate([np.full(f.rows, bool(f.truth)) for f in self.ds.files])[self.keep]
+        self._shift = self.schema.shift.astype(np.float32)
+        self._scale = self.schema.scale.astype(np.float32)
+        self._slot_uniform = all(
+            (blk == blk[0]).all()
+            for team in ("ours", "theirs")
+            for v in (self.schema.shift, self.schema.scale)
+            for blk in [v[slice(self.schema.team_block(team)[0],
+                                self.schema.team_block(team)[0] + TEAM_SIZE * self.schema.team_block(team)[1])]
+                        .reshape(TEAM_SIZE, -1)])
+        self._cache = {}
 
     def describe(self):
         return (f"{self.path}: {int(self.keep.sum())} rows with a decision from {len(np.unique(self.match))} matches, "
                 f"schema {self.schema.hash}, {self.ds.dropped_torn_rows} torn rows dropped")
 
+    def _canonical(self, world):
+        """(raw, normalised) canonical-slot features of a world, read and normalised once."""
+        if world not in self._cache:
+            raw = np.ascontiguousarray(self.ds.features(truth=world == "fullstate")[self.keep])
+            norm = np.empty(raw.shape, np.float32)
+            for i in range(0, len(raw), 16384):       # float32, in chunks: the schema's x' = (x - shift) * scale
+                block = (raw[i:i + 16384] - self._shift) * self._scale
+                np.nan_to_num(block, copy=False, nan=0.0)
+                norm[i:i + 16384] = block
+            self._cache[world] = (raw, norm)
+        return self._cache[world]
+
+    def _orders(self, raw, sorting):
+        """Per team, (N, 11): the canonical slot at each position (fullback_data.sort_order,
+        the C++ rule), computed from the raw values."""
+        return {team: self.fd.sort_order(self.schema, raw, team, sorting) for team in ("ours", "theirs")}
+
+    def _sorted(self, features, orders):
+        """`features` (canonical slots) with both teams' slot blocks in sorted order."""
+        out = features.copy()
+        rows = np.arange(len(features))[:, None]
+        for team, order in orders.items():
+            begin, width = self.schema.team_block(team)
+            span = slice(begin, begin + TEAM_SIZE * width)
+            out[:, span] = features[:, span].reshape(len(features), TEAM_SIZE, width)[rows, order].reshape(len(features), -1)
+        return out
+
     def raw_features(self, sorting, world):
-        truth = world == "fullstate"
-        return self.ds.features(sorting=sorting, truth=truth)[self.keep]
+        raw, _ = self._canonical(world)
+        return self._sorted(raw, self._orders(raw, sorting))
 
     def load(self, sorting, world):
         """TrainingData for one sorting and world ("noisy": WM rows; "fullstate": the truth
         rows), or None when the dataset has no truth."""
         if world == "fullstate" and not self.has_truth:
             return None
-        raw = self.raw_features(sorting, world)
-        x = self.schema.normalise(raw)
+        raw_canonical, norm_canonical = self._canonical(world)
+        orders = self._orders(raw_canonical, sorting)
+        # Normalising commutes with sorting when every slot of a team has the same shift and
+        # scale per feature (checked in __init__); then one normalisation serves all sortings.
+        if self._slot_uniform:
+            x = self._sorted(norm_canonical, orders)
+        else:
+            x = self.schema.normalise(self._sorted(raw_canonical, orders))
         lab = self.labels_raw
         target_unum = lab["target_unum"].astype(np.int64)
-        index = self.fd.target_index(self.schema, raw, sorting, target_unum)
+        index = self.fd.target_index(self.schema, raw_canonical, sorting, target_unum)
         labels = {"category": lab["category"], "target_unum": target_unum - 1, "target_index": index,
                   "description": lab["description"]}
         for k in ("target_x", "target_y", "first_kick_angle", "first_kick_speed"):
@@ -68,15 +111,16 @@ class DatasetSource:
         rows = self.truth_rows if world == "fullstate" else np.ones(len(x), bool)
         data = TrainingData(x, list(self.schema.feature_names), labels, masks, self.match, sorting, world,
                             self.schema.hash, self.category_names, self.description_names,
-                            self.hints(raw), self.path)
+                            self.hints(raw_canonical, orders["ours"]), self.path)
         return data if rows.all() else data.subset(np.flatnonzero(rows))
 
-    def hints(self, raw):
-        """What the baselines need, per row, from sorted raw features: the holder's, the nearest
-        and the most open teammate's shirt number (0-based class) and position after sorting,
-        and the holder's body direction (deg)."""
+    def hints(self, raw, order):
+        """What the baselines need, per row, from the raw features and the teammates' sorted
+        order: the holder's, the nearest and the most open teammate's shirt number (0-based
+        class) and position after sorting, and the holder's body direction (deg)."""
         s = self.schema
-        col = lambda f: raw[:, [s.slot_feature("ours", i, f) for i in range(TEAM_SIZE)]].astype(np.float64)
+        sorted_rows = np.arange(len(raw))[:, None]
+        col = lambda f: raw[:, [s.slot_feature("ours", i, f) for i in range(TEAM_SIZE)]].astype(np.float64)[sorted_rows, order]
         present = col("m_present") > 0.5
         kicker = present & (col("is_kicker") > 0.5)
         has_kicker = kicker.any(1)
