@@ -7,7 +7,18 @@ if(NOT FULLBACK_PYTHON3)
 endif()
 set(train_dir ${PROJECT_SOURCE_DIR}/train)
 
+# Unit tests on small synthetic arrays.
 add_test(NAME train_unit
   COMMAND ${FULLBACK_PYTHON3} -m unittest discover -s fullback_train/tests -t .
   WORKING_DIRECTORY ${train_dir})
 set_tests_properties(train_unit PROPERTIES LABELS python ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300)
+
+# The CI smoke run: a short collection made here (4 matches of 2 x 150 cycles on fullback-sim),
+# then scripts/train.sh --quick on it (every sorting, WM and FWM), then the outputs checked.
+set(quick ${CMAKE_CURRENT_BINARY_DIR}/quick)
+add_test(NAME train_quick_collect
+  COMMAND sh -c "rm -rf '${quick}/data' && '$<TARGET_FILE:fullback-dataset>' collect --out '${quick}/data' --matches 4 --jobs 2 --half-time 15 --base-port 23400")
+set_tests_properties(train_quick_collect PROPERTIES LABELS python FIXTURES_SETUP train_quick_data TIMEOUT 300)
+add_test(NAME train_quick
+  COMMAND sh -c "rm -rf '${quick}/out' && OMP_NUM_THREADS=2 '${PROJECT_SOURCE_DIR}/scripts/train.sh' '${quick}/data' '${quick}/out' --quick && PYTHONPATH='${train_dir}' '${FULLBACK_PYTHON3}' -m fullback_train.check '${quick}/out'")
+set_tests_properties(train_quick PROPERTIES LABELS python FIXTURES_REQUIRED train_quick_data FIXTURES_SETUP train_quick_out TIMEOUT 600)

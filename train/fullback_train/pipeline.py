@@ -122,13 +122,18 @@ def run_table6(source, out_dir, sortings, worlds, config, log=None, budget_secon
             progress.max_seconds = limit
         name = run_name(world, sorting)
         progress.begin(i, name)
-        data = source.load(sorting, world)
-        if data is None:
-            progress.line(f"[{i + 1}/{len(plan)} {name}] no {world} columns in the dataset: skipped")
-            progress.finish(0.0)
-            continue
         run_dir = os.path.join(out_dir, "runs", name)
-        done = finished(run_dir, config, fingerprint(data))
+        # A source that can say what a load would hold lets a finished run be reused unread.
+        quick_fp = source.fingerprint(world) if hasattr(source, "fingerprint") else None
+        done = finished(run_dir, config, quick_fp) if quick_fp else None
+        data = None
+        if not done:
+            data = source.load(sorting, world)
+            if data is None:
+                progress.line(f"[{i + 1}/{len(plan)} {name}] no {world} columns in the dataset: skipped")
+                progress.finish(0.0)
+                continue
+            done = finished(run_dir, config, fingerprint(data))
         if done:
             progress.line(f"[{i + 1}/{len(plan)} {name}] done before: reused {run_dir}/{RESULT}")
             progress.finish(done["seconds"])

@@ -51,6 +51,15 @@ class DatasetSource:
                         .reshape(TEAM_SIZE, -1)])
         self._cache = {}
 
+    def fingerprint(self, world):
+        """What load(any sorting, world) would hold (pipeline.fingerprint), without loading;
+        None when the world is not in the dataset."""
+        if world == "fullstate" and not self.has_truth:
+            return None
+        rows = self.truth_rows if world == "fullstate" else np.ones(len(self.match), bool)
+        return {"rows": int(rows.sum()), "matches": int(len(np.unique(self.match[rows]))),
+                "features": int(self.schema.feature_count), "schema": self.schema.hash}
+
     def describe(self):
         return (f"{self.path}: {int(self.keep.sum())} rows with a decision from {len(np.unique(self.match))} matches, "
                 f"schema {self.schema.hash}, {self.ds.dropped_torn_rows} torn rows dropped")

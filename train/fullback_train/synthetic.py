@@ -45,5 +45,11 @@ class SyntheticSource:
         return make(self.rows, self.matches, self.features, sorting, world, self.seed,
                     noise=0.0 if world == "fullstate" else 0.3)
 
+    def fingerprint(self, world):
+        if world == "fullstate" and not self.with_truth:
+            return None
+        return {"rows": self.rows, "matches": len(np.unique(make(self.rows, self.matches, self.features, seed=self.seed).match)),
+                "features": self.features, "schema": "0123456789abcdef"}
+
     def describe(self):
         return f"synthetic, {self.rows} rows"

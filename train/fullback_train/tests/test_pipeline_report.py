@@ -158,3 +158,21 @@ class Budget(unittest.TestCase):
         finally:
             P.train_one = real
         self.assertEqual(seen, [100.0 / 2, 90.0 / 1])   # the loads are part of the budget
+
+
+class ReuseUnread(unittest.TestCase):
+    def test_a_finished_run_is_reused_without_loading_its_data(self):
+        loads = []
+
+        class Counting(synthetic.SyntheticSource):
+            def load(self, sorting, world):
+                loads.append((sorting, world))
+                return super().load(sorting, world)
+
+        src = Counting(rows=600, features=24)
+        with tempfile.TemporaryDirectory() as out:
+            first = run_table6(src, out, ["unum"], ["noisy"], TINY, log=lambda *_: None)
+            self.assertEqual(loads, [("unum", "noisy")])
+            again = run_table6(src, out, ["unum"], ["noisy"], TINY, log=lambda *_: None)
+            self.assertEqual(loads, [("unum", "noisy")])
+            self.assertEqual(again, first)
