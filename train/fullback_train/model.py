@@ -198,6 +198,8 @@ def fit(train, val, heads, config, checkpoint=None, progress=None):
         perm = torch.randperm(len(xt))
         run, n = 0.0, 0
         for i in range(0, len(xt), config.batch):
+            if config.max_seconds and seconds + time.monotonic() - start >= config.max_seconds and n:
+                break                       # the budget ends inside an epoch: score what we have
             idx = perm[i:i + config.batch]
             opt.zero_grad()
             l, _ = H.loss(heads, net(xt[idx]), _batch(tt, idx))
