@@ -28,8 +28,11 @@ def parse(argv):
     p.add_argument("--hidden", default="", help="hidden layer widths, e.g. 128,64")
     p.add_argument("--max-epochs", type=int, default=0)
     p.add_argument("--max-seconds", type=float, default=-1, help="time budget per network (0: none)")
+    p.add_argument("--budget-minutes", type=float, default=0,
+                   help="time for the whole table: each net not started gets an equal share of what is left")
     p.add_argument("--max-train-rows", type=int, default=-1)
     p.add_argument("--batch", type=int, default=0)
+    p.add_argument("--lr", type=float, default=0)
     p.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's default)")
     p.add_argument("--max-matches", type=int, default=0, help="read only the first N match files (a fixed snapshot)")
     p.add_argument("--skip", default="", help="comma-separated steps to skip: importance,studies")
@@ -53,6 +56,8 @@ def config_from(args):
         d["max_train_rows"] = args.max_train_rows
     if args.batch:
         d["batch"] = args.batch
+    if args.lr:
+        d["lr"] = args.lr
     d["threads"] = args.threads
     d["hidden"] = tuple(d["hidden"])
     return TrainConfig(**d)
@@ -74,11 +79,12 @@ def model_card(result, source_desc):
              f"- schema hash: {result['data']['schema']}, {result['data']['features']} inputs "
              f"({result['inputs_used']} vary in training; the rest have zero weights)",
              f"- sorting: {result['sorting']}, chosen as the best mean of the six classification accuracies",
-             f"- network: {result['data']['features']}-{'-'.join(map(str, result['config']['hidden']))}-38 "
+             f"- network: {result['data']['features']}-{'-'.join(map(str, result['config']['hidden']))}-{result.get('outputs', '?')} "
              f"{result['config']['activation']} MLP, {result['parameters']} parameters, "
              f"{len(result['history'])} epochs ({result['stopped']}), {result['seconds']:.0f} s",
-             "- heads: category (softmax 4), target_unum (softmax 11), target_index (softmax 11), description (softmax 7), "
-             "target_pos (x, y m), first_kick_angle (cos, sin), first_kick_speed (m/cycle)", "",
+             "- heads: category, target_unum (1..11), target_index (0..10), description (softmax each, the schema's "
+             "class names as labels), target_pos (x, y in m, own-team frame), first_kick_angle (cos, sin), "
+             "first_kick_speed (m/cycle)", "",
              "Test figures:", "", "| prediction | figure |", "|---|---|"]
     units = {"target_position": "m", "first_kick_angle": "deg", "first_kick_speed": "m/cycle"}
     for k in PREDICTION_KEYS:
@@ -111,17 +117,26 @@ def main(argv=None, source=None):
     log(f"fullback_train: {source.describe()}; nets {cfg.hidden}, batch {cfg.batch}, "
         f"<= {cfg.max_epochs} epochs, budget {cfg.max_seconds or 'none'} s per net")
 
-    results = run_table6(source, args.out, sortings, worlds, cfg, log)
+    results = run_table6(source, args.out, sortings, worlds, cfg, log, budget_seconds=60.0 * args.budget_minutes)
     if not results:
         sys.exit("fullback_train: nothing trained")
     any_r = next(iter(results.values()))
+    epochs = [len(r["history"]) for r in results.values()]
+    seconds = [r["seconds"] for r in results.values()]
+    stops = {}
+    for r in results.values():
+        stops[r["stopped"]] = stops.get(r["stopped"], 0) + 1
     preface = (f"Data: {source.describe()}. Split by match (seed 2021): {any_r['split']['train_rows']} train / "
                f"{any_r['split']['val_rows']} validation / {any_r['split']['test_rows']} test rows "
                f"({any_r['split']['test_matches']} test matches). Network per sorting: "
-               f"{any_r['data']['features']}-{'-'.join(map(str, cfg.hidden))}-38 {cfg.activation} MLP "
-               f"({any_r['parameters']} parameters), Adam, batch {cfg.batch}, <= {cfg.max_epochs} epochs "
-               f"with early stopping (patience {cfg.patience}), budget {cfg.max_seconds or 'none'} s per net"
-               + (f", <= {cfg.max_train_rows} training rows" if cfg.max_train_rows else "") + ".")
+               f"{any_r['data']['features']}-{'-'.join(map(str, cfg.hidden))}-{any_r.get('outputs', '?')} {cfg.activation} MLP "
+               f"({any_r['parameters']} parameters), Adam (lr {cfg.lr:g}), batch {cfg.batch}, <= {cfg.max_epochs} epochs "
+               f"with early stopping (patience {cfg.patience})"
+               + (f", <= {cfg.max_train_rows} training rows" if cfg.max_train_rows else "")
+               + (f", {args.budget_minutes:g} minutes for the whole table" if args.budget_minutes else "")
+               + (f", <= {cfg.max_seconds:g} s per net" if cfg.max_seconds else "") + ". "
+               + f"Epochs trained: {min(epochs)}-{max(epochs)} (stopped by " + ", ".join(
+                   f"{k}: {v}" for k, v in sorted(stops.items())) + f"); {sum(seconds) / 60:.0f} min of training in all.")
     report.write_markdown(os.path.join(args.out, "table6.md"), results, preface)
     report.write_csv(os.path.join(args.out, "table6.csv"), results)
     report.plot_learning_curves(os.path.join(args.out, "learning_curves.png"), results)

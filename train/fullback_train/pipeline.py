@@ -66,7 +66,7 @@ def train_one(data, run_dir, config, progress=None, heads=None, seed=2021):
         "split": {"train_rows": len(tr), "val_rows": len(va), "test_rows": len(te),
                   "train_matches": int(len(np.unique(train.match))),
                   "test_matches": int(len(np.unique(test.match)))},
-        "config": config.to_dict(), "heads": [h.name for h in heads],
+        "config": config.to_dict(), "heads": [h.name for h in heads], "outputs": H.width(heads),
         "figures": metrics.figures(pred, targets, test) if len(heads) == 7 else {},
         "baselines": metrics.baselines(train, test),
         "history": trained.history, "seconds": trained.seconds, "stopped": trained.stopped,
