@@ -13,11 +13,11 @@ add_test(NAME train_unit
   WORKING_DIRECTORY ${train_dir})
 set_tests_properties(train_unit PROPERTIES LABELS python ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300)
 
-# The CI smoke run: a short collection made here (4 matches of 2 x 150 cycles on fullback-sim),
+# The CI smoke run: a short collection made here (4 matches of 2 x 400 cycles on fullback-sim),
 # then scripts/train.sh --quick on it (every sorting, WM and FWM), then the outputs checked.
 set(quick ${CMAKE_CURRENT_BINARY_DIR}/quick)
 add_test(NAME train_quick_collect
-  COMMAND sh -c "rm -rf '${quick}/data' && '$<TARGET_FILE:fullback-dataset>' collect --out '${quick}/data' --matches 4 --jobs 2 --half-time 15 --base-port 23400")
+  COMMAND sh -c "rm -rf '${quick}/data' && '$<TARGET_FILE:fullback-dataset>' collect --out '${quick}/data' --matches 4 --jobs 2 --half-time 40 --base-port 23400")
 set_tests_properties(train_quick_collect PROPERTIES LABELS python FIXTURES_SETUP train_quick_data TIMEOUT 300)
 add_test(NAME train_quick
   COMMAND sh -c "rm -rf '${quick}/out' && OMP_NUM_THREADS=2 '${PROJECT_SOURCE_DIR}/scripts/train.sh' '${quick}/data' '${quick}/out' --quick && PYTHONPATH='${train_dir}' '${FULLBACK_PYTHON3}' -m fullback_train.check '${quick}/out'")

@@ -13,7 +13,7 @@ from . import importance, report, studies
 from .model import TrainConfig
 from .paper import SORTINGS, SORTING_TITLES, PREDICTION_KEYS
 from .pipeline import run_table6, load_trained, run_name
-from .split import split_by_match
+from .split import split_by_match, split_rows_in_blocks
 
 CLASSIFICATIONS = ("category", "unum", "unum_in_passes", "index", "index_in_passes", "description")
 
@@ -126,7 +126,7 @@ def main(argv=None, source=None):
     stops = {}
     for r in results.values():
         stops[r["stopped"]] = stops.get(r["stopped"], 0) + 1
-    preface = (f"Data: {source.describe()}. Split by match (seed 2021): {any_r['split']['train_rows']} train / "
+    preface = (f"Data: {source.describe()}. Split by {any_r['split'].get('by', 'match')} (seed 2021): {any_r['split']['train_rows']} train / "
                f"{any_r['split']['val_rows']} validation / {any_r['split']['test_rows']} test rows "
                f"({any_r['split']['test_matches']} test matches). Network per sorting: "
                f"{any_r['data']['features']}-{'-'.join(map(str, cfg.hidden))}-{any_r.get('outputs', '?')} {cfg.activation} MLP "
@@ -152,7 +152,8 @@ def main(argv=None, source=None):
     if "importance" not in skip and ("noisy", "unum") in results:
         log("fullback_train: feature importance (random forest, permutation) on the Unum sorting")
         data = source.load("unum", "noisy")
-        tr, va, te = split_by_match(data.match)
+        tr, va, te = (split_by_match(data.match) if len(np.unique(data.match)) >= 3
+                      else split_rows_in_blocks(len(data)))
         trained = load_trained(os.path.join(args.out, "runs", run_name("noisy", "unum"), "trained.pt"))
         rows = 4000 if not args.quick else 500
         rf = importance.random_forest(data.subset(tr), rows=30000 if not args.quick else 2000,

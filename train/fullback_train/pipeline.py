@@ -11,7 +11,7 @@ import torch
 from . import export, heads as H, metrics
 from .model import TrainConfig, Trained, InputScaler, make_mlp, fit
 from .progress import Progress
-from .split import split_by_match
+from .split import split_by_match, split_rows_in_blocks
 
 RESULT = "result.json"
 
@@ -55,7 +55,12 @@ def train_one(data, run_dir, config, progress=None, heads=None, seed=2021):
     """Trains, scores and exports one network; returns its result (also in run_dir/result.json)."""
     os.makedirs(run_dir, exist_ok=True)
     heads = heads or H.make_heads(data)
-    tr, va, te = split_by_match(data.match, seed=seed)
+    split_by = "match"
+    if len(np.unique(data.match)) >= 3:
+        tr, va, te = split_by_match(data.match, seed=seed)
+    else:
+        split_by = "row blocks (fewer than 3 matches)"
+        tr, va, te = split_rows_in_blocks(len(data), seed=seed)
     train, val, test = data.subset(tr), data.subset(va), data.subset(te)
     cb = progress.epoch if progress else None
     trained = fit(train, val, heads, config, checkpoint=os.path.join(run_dir, "checkpoint.pt"), progress=cb)
@@ -63,7 +68,7 @@ def train_one(data, run_dir, config, progress=None, heads=None, seed=2021):
     targets = H.head_targets(test, heads)
     result = {
         "world": data.world, "sorting": data.sorting, "data": fingerprint(data),
-        "split": {"train_rows": len(tr), "val_rows": len(va), "test_rows": len(te),
+        "split": {"by": split_by, "train_rows": len(tr), "val_rows": len(va), "test_rows": len(te),
                   "train_matches": int(len(np.unique(train.match))),
                   "test_matches": int(len(np.unique(test.match)))},
         "config": config.to_dict(), "heads": [h.name for h in heads], "outputs": H.width(heads),

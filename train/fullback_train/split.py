@@ -31,3 +31,12 @@ def split_by_match(match, fractions=(0.8, 0.1, 0.1), seed=2021):
     sorted_ids, inverse = np.unique(match, return_inverse=True)
     row_side = side[np.argsort(ids)][inverse]
     return tuple(np.flatnonzero(row_side == s) for s in range(3))
+
+
+def split_rows_in_blocks(n, fractions=(0.8, 0.1, 0.1), blocks=10, seed=2021):
+    """For data of fewer than 3 matches only (a smoke run): the rows in `blocks` contiguous
+    blocks (a block is a stretch of consecutive decisions), shuffled and handed out like
+    matches. Blocks of one match on two sides share players and nearby cycles: figures from
+    such a split are optimistic, and the report says which split was used."""
+    block = np.minimum(np.arange(n) * blocks // max(n, 1), blocks - 1)
+    return split_by_match(block, fractions, seed)

@@ -48,3 +48,12 @@ class SplitByMatch(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class Blocks(unittest.TestCase):
+    def test_one_match_is_split_in_contiguous_blocks(self):
+        from fullback_train.split import split_rows_in_blocks
+        tr, va, te = split_rows_in_blocks(100)
+        self.assertEqual(sorted(np.concatenate([tr, va, te]).tolist()), list(range(100)))
+        self.assertEqual(len(te), 10)
+        self.assertEqual(te.tolist(), list(range(te[0], te[0] + 10)))
