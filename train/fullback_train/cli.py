@@ -36,6 +36,12 @@ def parse(argv):
     p.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's default)")
     p.add_argument("--max-matches", type=int, default=0, help="read only the first N match files (a fixed snapshot)")
     p.add_argument("--skip", default="", help="comma-separated steps to skip: importance,studies")
+    p.add_argument("--report-only", action="store_true",
+                   help="write the tables, plots and best net from the finished runs in OUT (no data read)")
+    p.add_argument("--min-seconds", type=float, default=0,
+                   help="with --report-only: leave out nets trained for less than this (a budget run out)")
+    p.add_argument("--importance-rows", type=int, default=20000, help="training rows the random forest sees")
+    p.add_argument("--permutation-rows", type=int, default=2000, help="test rows permutation importance scores")
     p.add_argument("--study-sizes", default="16;32;64,64;128,64;256,128", help="hidden sizes for the size study")
     return p.parse_args(argv)
 
@@ -92,41 +98,15 @@ def model_card(result, source_desc):
     return "\n".join(lines) + "\n"
 
 
-def main(argv=None, source=None):
-    """`source`: a stand-in for the dataset (tests); by default DATA read by DatasetSource."""
-    args = parse(sys.argv[1:] if argv is None else argv)
-    start = time.monotonic()
-    cfg = config_from(args)
-    sortings = [s for s in args.sortings.split(",") if s]
-    for s in sortings:
-        if s not in SORTINGS:
-            sys.exit(f"fullback_train: unknown sorting '{s}' (one of {', '.join(SORTINGS)})")
-    worlds = [w for w in args.worlds.split(",") if w]
-    for w in worlds:
-        if w not in ("noisy", "fullstate"):
-            sys.exit(f"fullback_train: unknown world '{w}' (noisy or fullstate)")
-    skip = set(x for x in args.skip.split(",") if x)
-    os.makedirs(args.out, exist_ok=True)
-    if source is None:
-        from .source import DatasetSource
-        try:
-            source = DatasetSource(args.data, max_matches=args.max_matches)
-        except (OSError, ValueError) as e:
-            sys.exit(f"fullback_train: {e}")
-    log = lambda text: print(text, file=sys.stderr, flush=True)
-    log(f"fullback_train: {source.describe()}; nets {cfg.hidden}, batch {cfg.batch}, "
-        f"<= {cfg.max_epochs} epochs, budget {cfg.max_seconds or 'none'} s per net")
-
-    results = run_table6(source, args.out, sortings, worlds, cfg, log, budget_seconds=60.0 * args.budget_minutes)
-    if not results:
-        sys.exit("fullback_train: nothing trained")
+def write_reports(args, cfg, results, describe, log):
+    """table6.md/csv, plots, the best WM net and its card; returns the best sorting."""
     any_r = next(iter(results.values()))
     epochs = [len(r["history"]) for r in results.values()]
     seconds = [r["seconds"] for r in results.values()]
     stops = {}
     for r in results.values():
         stops[r["stopped"]] = stops.get(r["stopped"], 0) + 1
-    preface = (f"Data: {source.describe()}. Split by {any_r['split'].get('by', 'match')} (seed 2021): {any_r['split']['train_rows']} train / "
+    preface = (f"Data: {describe}. Split by {any_r['split'].get('by', 'match')} (seed 2021): {any_r['split']['train_rows']} train / "
                f"{any_r['split']['val_rows']} validation / {any_r['split']['test_rows']} test rows "
                f"({any_r['split']['test_matches']} test matches). Network per sorting: "
                f"{any_r['data']['features']}-{'-'.join(map(str, cfg.hidden))}-{any_r.get('outputs', '?')} {cfg.activation} MLP "
@@ -146,8 +126,73 @@ def main(argv=None, source=None):
         run_dir = os.path.join(args.out, "runs", run_name("noisy", best))
         shutil.copyfile(os.path.join(run_dir, "model.txt"), os.path.join(args.out, f"behaviour_{best}.txt"))
         with open(os.path.join(args.out, f"behaviour_{best}.md"), "w") as f:
-            f.write(model_card(results[("noisy", best)], source.describe()))
+            f.write(model_card(results[("noisy", best)], describe))
         log(f"fullback_train: best sorting {best}: {args.out}/behaviour_{best}.txt")
+
+    return best
+
+
+def report_only(args, cfg, sortings, worlds):
+    """The reports from OUT/runs (runs made with this config), without reading the data."""
+    from .pipeline import RESULT
+    log = lambda text: print(text, file=sys.stderr, flush=True)
+    results = {}
+    for w in worlds:
+        for s in sortings:
+            path = os.path.join(args.out, "runs", run_name(w, s), RESULT)
+            if not os.path.exists(path):
+                log(f"fullback_train: no finished run {path}")
+                continue
+            with open(path) as f:
+                r = json.load(f)
+            stored = TrainConfig(**{**r["config"], "hidden": tuple(r["config"]["hidden"])})
+            if stored.identity() != cfg.identity():
+                log(f"fullback_train: {path} was made with other options: left out")
+                continue
+            if r["seconds"] < args.min_seconds:
+                log(f"fullback_train: {path} trained only {r['seconds']:.0f} s: left out")
+                continue
+            results[(w, s)] = r
+    if not results:
+        sys.exit("fullback_train: no finished runs to report")
+    r = next(iter(results.values()))
+    describe = (f"{args.data}: {r['data']['rows']} rows with a decision from {r['data']['matches']} matches, "
+                f"schema {r['data']['schema']}")
+    write_reports(args, cfg, results, describe, log)
+    return 0
+
+
+def main(argv=None, source=None):
+    """`source`: a stand-in for the dataset (tests); by default DATA read by DatasetSource."""
+    args = parse(sys.argv[1:] if argv is None else argv)
+    start = time.monotonic()
+    cfg = config_from(args)
+    sortings = [s for s in args.sortings.split(",") if s]
+    for s in sortings:
+        if s not in SORTINGS:
+            sys.exit(f"fullback_train: unknown sorting '{s}' (one of {', '.join(SORTINGS)})")
+    worlds = [w for w in args.worlds.split(",") if w]
+    for w in worlds:
+        if w not in ("noisy", "fullstate"):
+            sys.exit(f"fullback_train: unknown world '{w}' (noisy or fullstate)")
+    skip = set(x for x in args.skip.split(",") if x)
+    os.makedirs(args.out, exist_ok=True)
+    if args.report_only:
+        return report_only(args, cfg, sortings, worlds)
+    if source is None:
+        from .source import DatasetSource
+        try:
+            source = DatasetSource(args.data, max_matches=args.max_matches)
+        except (OSError, ValueError) as e:
+            sys.exit(f"fullback_train: {e}")
+    log = lambda text: print(text, file=sys.stderr, flush=True)
+    log(f"fullback_train: {source.describe()}; nets {cfg.hidden}, batch {cfg.batch}, "
+        f"<= {cfg.max_epochs} epochs, budget {cfg.max_seconds or 'none'} s per net")
+
+    results = run_table6(source, args.out, sortings, worlds, cfg, log, budget_seconds=60.0 * args.budget_minutes)
+    if not results:
+        sys.exit("fullback_train: nothing trained")
+    best = write_reports(args, cfg, results, source.describe(), log)
 
     if "importance" not in skip and ("noisy", "unum") in results:
         log("fullback_train: feature importance (random forest, permutation) on the Unum sorting")
@@ -155,10 +200,9 @@ def main(argv=None, source=None):
         tr, va, te = (split_by_match(data.match) if len(np.unique(data.match)) >= 3
                       else split_rows_in_blocks(len(data)))
         trained = load_trained(os.path.join(args.out, "runs", run_name("noisy", "unum"), "trained.pt"))
-        rows = 4000 if not args.quick else 500
-        rf = importance.random_forest(data.subset(tr), rows=30000 if not args.quick else 2000,
-                                      trees=60 if not args.quick else 10)
-        perm = importance.permutation(trained, data.subset(te), rows=rows)
+        rf = importance.random_forest(data.subset(tr), rows=args.importance_rows if not args.quick else 2000,
+                                      trees=40 if not args.quick else 10, depth=12)
+        perm = importance.permutation(trained, data.subset(te), rows=args.permutation_rows if not args.quick else 500)
         cols = {"random forest (Category + Unum)": rf,
                 "permutation, Category net (accuracy drop, pp)": perm["category"],
                 "permutation, Unum net (accuracy drop, pp)": perm["target_unum"]}
