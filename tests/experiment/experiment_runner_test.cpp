@@ -54,7 +54,8 @@ TEST(ExperimentRunner, PlaysFromTheArmsViewAndAReRunPlaysOnlyTheMissingMatches) 
   const fs::path out = fs::temp_directory_path() / "fullback_experiment_runner_test";
   fs::remove_all(out);
   ExperimentConfig c = config(out);
-  const RunOptions o{"/nonexistent-build", false};
+  RunOptions o;
+  o.build_dir = "/nonexistent-build";
   RunProgress last;
   auto records = run_experiment(c, o, [&](const RunProgress& p) { last = p; });
   EXPECT_EQ(last.to_play, 2);

@@ -85,6 +85,7 @@ MatchRecord play(const ExperimentConfig& c, const PlannedMatch& m, const std::st
   rc.alternate_sides = false;  // the plan alternates
   rc.timeout_seconds = c.timeout_seconds;
   rc.out_dir = m.dir.string();
+  rc.backend = o.backend;
   fs::create_directories(m.dir);
   const auto results = match::run_series(rc, nullptr);
 
