@@ -95,6 +95,13 @@ Obs from_self(const WorldView& w) {
 }
 
 
+// Known opponents, gathered once per row: position, and distance / direction from the ball.
+struct Opponents {
+  std::array<Vec2, kMaxPlayers> pos{};
+  std::array<double, kMaxPlayers> ball_dist{}, ball_dir{};
+  int n = 0;
+};
+
 // Point p strictly inside or on the triangle (a, b, c).
 bool in_triangle(Vec2 p, Vec2 a, Vec2 b, Vec2 c) {
   const auto cross = [](Vec2 o, Vec2 u, Vec2 v) { return (u.x - o.x) * (v.y - o.y) - (u.y - o.y) * (v.x - o.x); };
@@ -104,7 +111,7 @@ bool in_triangle(Vec2 p, Vec2 a, Vec2 b, Vec2 c) {
   return !(neg && pos);
 }
 
-double free_shoot_angle(const WorldView& w, Vec2 p) {
+double free_shoot_angle(const WorldView& w, const Opponents& opp, Vec2 p) {
   const double goal_x = 52.5;
   if (p.x >= goal_x) return 0.0;
   const double half = w.server_params().goal_width / 2.0;
@@ -112,9 +119,10 @@ double free_shoot_angle(const WorldView& w, Vec2 p) {
   const double lo = dir_of(lo_post - p), hi = dir_of(hi_post - p);  // both in (-90, 90): no wrap
   std::array<double, kMaxPlayers> blocked{};
   int n = 0;
-  for (const PlayerInfo& o : w.opponents()) {
-    if (!in_triangle(o.pos, p, lo_post, hi_post)) continue;
-    blocked[static_cast<std::size_t>(n++)] = std::clamp(dir_of(o.pos - p), lo, hi);
+  for (int i = 0; i < opp.n; ++i) {
+    const Vec2 o = opp.pos[static_cast<std::size_t>(i)];
+    if (!in_triangle(o, p, lo_post, hi_post)) continue;
+    blocked[static_cast<std::size_t>(n++)] = std::clamp(dir_of(o - p), lo, hi);
   }
   std::sort(blocked.begin(), blocked.begin() + n);
   double best = 0.0, prev = lo;
@@ -130,6 +138,7 @@ struct Context {
   Vec2 holder;
   Vec2 ball;          // the ball, or the holder's position when the ball is unknown
   double offside_x;
+  const Opponents* opp;
 };
 
 void write_player(const Context& cx, Team team, int slot, const Obs& o, std::span<float> out) {
@@ -193,14 +202,16 @@ void write_player(const Context& cx, Team team, int slot, const Obs& o, std::spa
   const double pass_dist = cx.ball.dist(o.pos);
   const double pass_dir = dir_of(o.pos - cx.ball);
   double free_angle = kFreePassCap, nearest = kNoOpponentDist;
-  for (const PlayerInfo& op : w.opponents()) {
-    nearest = std::min(nearest, op.pos.dist(o.pos));
-    if (cx.ball.dist(op.pos) <= pass_dist) free_angle = std::min(free_angle, angle_diff_deg(dir_of(op.pos - cx.ball), pass_dir));
+  const Opponents& opp = *cx.opp;
+  for (int i = 0; i < opp.n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    nearest = std::min(nearest, opp.pos[k].dist(o.pos));
+    if (opp.ball_dist[k] <= pass_dist) free_angle = std::min(free_angle, angle_diff_deg(opp.ball_dir[k], pass_dir));
   }
   put(kFreePassAngle, free_angle);
   put(kDirectPassDist, pass_dist);
   put(kNearestOppDist, nearest);
-  put(kFreeShootAngle, free_shoot_angle(w, o.pos));
+  put(kFreeShootAngle, free_shoot_angle(w, opp, o.pos));
 }
 
 void clear_slot(Team team, int slot, std::span<float> out) {
@@ -217,7 +228,15 @@ ExtractInfo extract_features(const WorldView& w, std::span<float> out) {
   const WorldState& s = w.state();
   const Vec2 holder = s.self.pos;
   const bool ball_known = s.ball.pos_valid();
-  const Context cx{&w, holder, ball_known ? s.ball.pos : holder, s.offside_line_x};
+  Opponents opp;
+  const Vec2 ball = ball_known ? s.ball.pos : holder;
+  for (const PlayerInfo& o : w.opponents()) {
+    const auto k = static_cast<std::size_t>(opp.n++);
+    opp.pos[k] = o.pos;
+    opp.ball_dist[k] = ball.dist(o.pos);
+    opp.ball_dir[k] = dir_of(o.pos - ball);
+  }
+  const Context cx{&w, holder, ball, s.offside_line_x, &opp};
 
   // ---- global block ----
   auto g = [&](int i, double v) { out[static_cast<std::size_t>(i)] = static_cast<float>(v); };
@@ -238,11 +257,12 @@ ExtractInfo extract_features(const WorldView& w, std::span<float> out) {
   }
   std::array<double, kDribbleSectors> free{};
   free.fill(kDribbleCap);
-  for (const PlayerInfo& o : w.opponents()) {
-    double a = dir_of(o.pos - holder);
+  for (int i = 0; i < opp.n; ++i) {
+    const Vec2 op = opp.pos[static_cast<std::size_t>(i)];
+    double a = dir_of(op - holder);
     if (a < 0) a += 360.0;
     const int k = std::clamp(static_cast<int>(a / 30.0), 0, kDribbleSectors - 1);
-    free[static_cast<std::size_t>(k)] = std::min(free[static_cast<std::size_t>(k)], holder.dist(o.pos));
+    free[static_cast<std::size_t>(k)] = std::min(free[static_cast<std::size_t>(k)], holder.dist(op));
   }
   for (int k = 0; k < kDribbleSectors; ++k) g(kDribbleFree0 + k, free[static_cast<std::size_t>(k)]);
   g(kCycle, s.time);

@@ -60,14 +60,21 @@ constexpr bool teammate_only(PlayerFeature f) {
 inline constexpr int kTeammateSlotWidth = kPlayerFeatureCount;
 inline constexpr int kOpponentSlotWidth = kPlayerFeatureCount - 6;
 
-/// Column of a player feature inside an opponent slot; -1 for teammate-only features.
-constexpr int opponent_offset(PlayerFeature f) {
-  if (teammate_only(f)) return -1;
+namespace detail {
+struct OpponentOffsets {
+  int at[kPlayerFeatureCount];
+};
+constexpr OpponentOffsets make_opponent_offsets() {
+  OpponentOffsets o{};
   int n = 0;
-  for (int i = 0; i < f; ++i)
-    if (!teammate_only(static_cast<PlayerFeature>(i))) ++n;
-  return n;
+  for (int i = 0; i < kPlayerFeatureCount; ++i) o.at[i] = teammate_only(static_cast<PlayerFeature>(i)) ? -1 : n++;
+  return o;
 }
+inline constexpr OpponentOffsets kOpponentOffsets = make_opponent_offsets();
+}  // namespace detail
+
+/// Column of a player feature inside an opponent slot; -1 for teammate-only features.
+constexpr int opponent_offset(PlayerFeature f) { return detail::kOpponentOffsets.at[f]; }
 
 inline constexpr int kTeammateBegin = kGlobalWidth;
 inline constexpr int kOpponentBegin = kTeammateBegin + kSlotsPerTeam * kTeammateSlotWidth;

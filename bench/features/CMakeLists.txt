@@ -1,0 +1,2 @@
+add_executable(features_bench features_bench.cpp)
+target_link_libraries(features_bench PRIVATE fullback_dataset fullback_testkit fullback_warnings benchmark::benchmark)
