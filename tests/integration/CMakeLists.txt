@@ -61,3 +61,22 @@ endif()
 gtest_discover_tests(integration_match_test
   PROPERTIES LABELS integration RESOURCE_LOCK fullback_match TIMEOUT 300
   DISCOVERY_TIMEOUT 60)
+
+# The dataset on in a short fullstate match: rows = kick decisions, labels = the chain's trace.
+add_executable(integration_dataset_test dataset_match_test.cpp match_harness.cpp)
+target_link_libraries(integration_dataset_test PRIVATE fullback_integration_outputs fullback_dataset fullback_warnings
+                      GTest::gtest_main)
+target_compile_definitions(integration_dataset_test PRIVATE
+  FULLBACK_SIM="$<TARGET_FILE:fullback-sim>"
+  FULLBACK_TEAM="$<TARGET_FILE:fullback-team>"
+  FULLBACK_PLAYER="$<TARGET_FILE:fullback-player>"
+  FULLBACK_PLUGIN_DIR="${FULLBACK_PLUGIN_OUTPUT_DIR}"
+  FULLBACK_TEAMS_DIR="${PROJECT_SOURCE_DIR}/config/teams"
+  FULLBACK_INTEGRATION_RUNS_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+add_dependencies(integration_dataset_test fullback-sim fullback-team fullback-player ${plugin_modules})
+if(TARGET fullback-coach)
+  add_dependencies(integration_dataset_test fullback-coach)
+endif()
+gtest_discover_tests(integration_dataset_test
+  PROPERTIES LABELS integration RESOURCE_LOCK fullback_match TIMEOUT 300
+  DISCOVERY_TIMEOUT 60)
