@@ -94,3 +94,15 @@ TEST(PlayerOptions, UsageMentionsEveryOption) {
                         "--log-dir", "--team-config", "--wm-accuracy-dir", "--help"})
     EXPECT_NE(u.find(o), std::string::npos) << o;
 }
+
+TEST(PlayerOptions, DatasetOptions) {
+  const auto p = parse({"--team-config", "t.toml", "--dataset-dir", "/data/ds", "--dataset-match", "12", "--dataset-truth"});
+  ASSERT_EQ(p.outcome, ParsedOptions::Outcome::Run) << p.error;
+  EXPECT_EQ(p.options.dataset_dir, "/data/ds");
+  EXPECT_EQ(p.options.dataset_match, 12);
+  EXPECT_TRUE(p.options.dataset_truth);
+  EXPECT_EQ(parse({}).options.dataset_match, -1) << "not given: the team file's";
+  EXPECT_EQ(parse({"--dataset-match", "-3"}).error, "--dataset-match needs a match number 0..16000000");
+  EXPECT_EQ(parse({"--dataset-dir"}).error, "--dataset-dir needs a directory");
+  EXPECT_EQ(parse({"--dataset-truth=yes"}).error, "--dataset-truth takes no value");
+}

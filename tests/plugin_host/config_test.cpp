@@ -92,6 +92,27 @@ field = { kick = { plugin = "a", world = "noisy" } }
   EXPECT_EQ(cfg.role_of(2).kick->world, WorldSource::Noisy);
 }
 
+TEST(TeamConfig, DatasetSection) {
+  test::TempDir dir;
+  const auto file = dir.write("teams/t.toml", team_with("[roles]\nkeeper = { goalie = true }\nfield = {}\n"
+                                                          "[dataset]\ndir = \"../data\"\ntruth = true\nflush_rows = 16\nmatch = 4\n"));
+  const TeamConfig cfg = load_team_config(file);
+  EXPECT_TRUE(cfg.dataset.enabled) << "a [dataset] table is on unless it says enabled = false";
+  EXPECT_EQ(cfg.dataset.dir, (dir.path() / "data").lexically_normal());
+  EXPECT_TRUE(cfg.dataset.truth);
+  EXPECT_EQ(cfg.dataset.flush_rows, 16);
+  EXPECT_EQ(cfg.dataset.match, 4);
+  EXPECT_FALSE(load_team_config(dir.write("teams/u.toml", team_with("[roles]\nkeeper = { goalie = true }\nfield = {}\n")))
+                   .dataset.enabled)
+      << "no [dataset]: off";
+  const auto bad = dir.write("teams/b.toml", team_with("[roles]\nkeeper = { goalie = true }\nfield = {}\n"
+                                                         "[dataset]\nflush_rows = 0\n"));
+  EXPECT_EQ(config_error(bad), bad.string() + ":7:14: [dataset] flush_rows must be 1..100000");
+  const auto typo = dir.write("teams/c.toml", team_with("[roles]\nkeeper = { goalie = true }\nfield = {}\n"
+                                                          "[dataset]\ntruht = true\n"));
+  EXPECT_EQ(config_error(typo), typo.string() + ":7:1: unknown key 'truht' in [dataset] (known: dir, enabled, flush_rows, match, truth)");
+}
+
 TEST(TeamConfig, UnknownKeyInTeamFile) {
   test::TempDir dir;
   const auto file = dir.write("t.toml", "[team]\nname = \"X\"\n[server]\nhost = \"h\"\n  prot = 6000\n");
