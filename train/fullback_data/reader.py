@@ -145,6 +145,15 @@ class Dataset:
             out["target_index"] = target_index(self.schema, self.features(), sorting, out["target_unum"])
         return out
 
+    def label_classes(self, label, names):
+        """A coded label ('category', 'description') as 0-based indices into `names` (e.g. the
+        contract's ("hold", "dribble", "pass", "shoot")); -1 where the stored value's name is not
+        in `names` (a clearance, say)."""
+        stored = self.schema.label_names(label)
+        lut = np.array([names.index(n) if n in names else -1 for n in stored], dtype=np.int64)
+        codes = self.labels()[label]
+        return np.where((codes >= 0) & (codes < len(lut)), lut[np.clip(codes, 0, len(lut) - 1)], -1)
+
     def opponents(self):
         """(N,) array of the opponent team name of each row."""
         return np.concatenate([np.full(f.rows, f.opponent, dtype=object) for f in self.files]) if self.files \

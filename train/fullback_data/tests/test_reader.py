@@ -95,6 +95,12 @@ class Reader(unittest.TestCase):
         np.testing.assert_array_equal(ds.labels("x")["target_index"], [0, 0, 0])
         np.testing.assert_array_equal(ds.labels("unum")["target_index"], [2, 2, 2])
 
+    def test_label_classes_map_codes_to_the_callers_names(self):
+        self.write("A-m1-l-5.npy", [self.row(1, 5, {5: (0.0, 0.0)})])
+        ds = fd.open_dataset(self.dir)
+        np.testing.assert_array_equal(ds.label_classes("category", ("hold", "dribble", "pass", "shoot")), [2])
+        np.testing.assert_array_equal(ds.label_classes("category", ("hold", "shoot")), [-1])
+
     def test_torn_last_row_is_dropped_and_counted(self):
         rows = [self.row(i, 5, {5: (0.0, 0.0)}) for i in range(4)]
         self.write("A-m1-l-5.npy", rows, torn=12)
