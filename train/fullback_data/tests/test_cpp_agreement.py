@@ -69,3 +69,53 @@ class CppAgreement(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+BIN = os.environ.get("FULLBACK_DATASET_BIN", "")
+
+
+@unittest.skipUnless(DUMP and BIN and os.path.exists(BIN), "set FULLBACK_FEATURES_DUMP and FULLBACK_DATASET_BIN")
+class CommandLine(unittest.TestCase):
+    """fullback-dataset info / export-csv on the C++ writer's dataset agree with this reader."""
+
+    def run_tool(self, *args):
+        import subprocess
+        return subprocess.run([BIN, *args], capture_output=True, text=True, check=False)
+
+    def test_info_counts_rows_and_the_torn_row(self):
+        ds = fd.open_dataset(os.path.join(DUMP, "ds"))
+        r = self.run_tool("info", os.path.join(DUMP, "ds"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn(f"rows:      {ds.rows} in {len(ds.files)} files, 1 matches", r.stdout)
+        self.assertIn("torn rows dropped: 1", r.stdout)
+        self.assertIn("NaN where the mask says known: 0", r.stdout)
+
+    def test_export_csv_holds_the_same_values(self):
+        import csv
+        import tempfile
+        ds = fd.open_dataset(os.path.join(DUMP, "ds"))
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "rows.csv")
+            r = self.run_tool("export-csv", os.path.join(DUMP, "ds"), out, "--rows", "50")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(out, newline="") as f:
+                rows = list(csv.reader(f))
+        self.assertEqual(rows[0], ["opponent"] + ds.schema.names)
+        self.assertEqual(len(rows), 51)
+        got = np.array([[float(v) for v in row[1:]] for row in rows[1:]], dtype=np.float32)
+        np.testing.assert_array_equal(got, ds.matrix()[:50])
+
+    def test_another_schema_is_refused_naming_the_field(self):
+        import shutil
+        import tempfile
+        with tempfile.TemporaryDirectory() as tmp:
+            d = os.path.join(tmp, "ds")
+            shutil.copytree(os.path.join(DUMP, "ds"), d)
+            p = os.path.join(d, "schema.json")
+            with open(p) as f:
+                text = f.read()
+            with open(p, "w") as f:
+                f.write(text.replace('"name": "op4.body"', '"name": "op4.heading"'))
+            r = self.run_tool("info", d)
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("column 'op4.body'", r.stderr)
