@@ -2,6 +2,7 @@
 // truth rows beside, schema.json refused when it differs.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -105,7 +106,20 @@ void feed(Fed& fed, int rows, int flush_rows, bool truth, bool finish) {
     fed.decisions.push_back(d);
   }
   if (finish) w->finish();
-  else w.release();  // a killed player: no finish, no destructor (the buffer is lost)
+  else ::_exit(0);  // killed (only ever in a child process): no destructor, no flush
+}
+
+// A player killed while playing: a child process feeds the rows and dies without running any
+// destructor (what SIGKILL does), so its buffered rows are lost and only flushed batches remain.
+void feed_and_die(Fed& fed, int rows, int flush_rows) {
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    feed(fed, rows, flush_rows, false, false);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
 }
 
 TEST(DatasetWriter, RowsHoldMetaFeaturesAndLabelsValueForValue) {
@@ -143,7 +157,7 @@ TEST(DatasetWriter, RowsHoldMetaFeaturesAndLabelsValueForValue) {
 
 TEST(DatasetWriter, AKilledPlayerLeavesItsFlushedBatchesReadable) {
   Fed fed;
-  feed(fed, 10, 4, false, false);
+  feed_and_die(fed, 10, 4);
   const DatasetDir d(fed.t.path);
   ASSERT_EQ(d.files().size(), 1u);
   EXPECT_EQ(d.rows(), 8) << "two batches of 4 written; the 2 buffered rows died with the player";
