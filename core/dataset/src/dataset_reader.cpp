@@ -33,7 +33,9 @@ std::string trimmed(std::string_view s) {
 
 // The value of "key": "..." in a one-line JSON object (the meta file), "" when absent.
 std::string json_string(std::string_view text, std::string_view key) {
-  const std::string k = "\"" + std::string(key) + "\": \"";
+  std::string k;  // built by appends: GCC 12's -Wrestrict misfires on "literal" + std::string
+  k.reserve(key.size() + 4);
+  k.append("\"").append(key).append("\": \"");
   const auto b = text.find(k);
   if (b == std::string_view::npos) return {};
   std::string out;
