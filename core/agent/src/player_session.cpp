@@ -11,6 +11,7 @@
 #include <fullback/agent/command_legalizer.h>
 #include <fullback/agent/command_tracker.h>
 #include <fullback/agent/decision_timing.h>
+#include <fullback/agent/latency_histogram.h>
 #include <fullback/agent/log.h>
 #include <fullback/agent/udp_client.h>
 #include <fullback/protocol/decoder.h>
@@ -46,6 +47,7 @@ struct PlayerSession::Impl {
   CommandTracker tracker;
   DebugLog log;
   RunSummary summary;
+  LatencyHistogram latency;     // sense_body -> commands sent, per decision
   std::ofstream accuracy_csv;
   std::optional<world::AccuracyRecorder> accuracy;  // WM vs FWM each decision, when asked for
   world::BeliefRecorder beliefs;                     // the WM each decision, for the replay
@@ -98,6 +100,8 @@ struct PlayerSession::Impl {
     summary.missed = timing.missed();
     summary.late = timing.late();
     summary.lost_commands = tracker.lost();
+    summary.latency_p50_ms = latency.quantile(0.5);
+    summary.latency_p99_ms = latency.quantile(0.99);
     log.write(LogLevel::Info, "exit", "code=%d late_sees=%d unexpected_sees=%d see_wait=%.1fms", code, timing.late_sees(),
               timing.unexpected_sees(), timing.see_wait_ms());
     log.close();
@@ -136,7 +140,7 @@ struct PlayerSession::Impl {
         if (st == UdpClient::Recv::Timeout) break;
         const auto type = decoder.decode({rx.data(), n});
         if (type == protocol::MessageType::Init || type == protocol::MessageType::Reconnect) {
-          client.follow_last_sender();  // the dedicated port (protocol.md §1)
+          client.follow_last_sender();  // the dedicated port (docs/protocol.md §1)
           side = decoder.init().side;
           unum = type == protocol::MessageType::Init ? decoder.init().unum : opt.reconnect_unum;
           return -1;
@@ -319,6 +323,7 @@ struct PlayerSession::Impl {
     tracker.on_sent(cmds);
     sent_since_sense = cmds;
     const double end = now_ms();
+    if (last_sense_at > 0) latency.add(end - last_sense_at);
     const int late_before = timing.late();
     timing.on_decided(end, trigger);
     if (timing.late() > late_before)

@@ -40,7 +40,7 @@ void fallback_move(const WorldView& w, Actions& act) {
 KickDecision fallback_kick(const WorldView& w) {
   KickDecision d;
   d.category = KickDecision::Category::Clear;
-  d.description = "fallback clear";
+  d.description = KickDescription::Clear;
   d.target = w.their_goal();
   d.first_kick_dir = (d.target - w.ball().pos).dir_deg();
   d.first_kick_speed = w.server_params().ball_speed_max;
@@ -154,7 +154,8 @@ void PluginDecisionMaker::decide(const agent::DecisionInput& in, CommandSet& out
   // ---- body: kick slot when the ball is kickable (on the kick slot's world), else move ----
   SlotRuntime& kick_rt = slots_[static_cast<std::size_t>(Slot::Kick)];
   const WorldState* kick_world_peek = (kick_rt.world == WorldSource::Fullstate && in.fwm) ? in.fwm : &in.wm;
-  if (kick_world_peek->self.kickable) {
+  const bool kicked = kick_world_peek->self.kickable;
+  if (kicked) {
     const WorldView w(world_for(kick_rt, in));
     CommandSet scratch;
     Actions act(scratch, w);
@@ -164,13 +165,15 @@ void PluginDecisionMaker::decide(const agent::DecisionInput& in, CommandSet& out
     else ++stats_[static_cast<std::size_t>(Slot::Kick)].fallbacks;
     if (ok) {
       apply_kick_decision(d, act);
+      if (kick_observer_) kick_observer_->on_kick(in, w.state(), d);
     } else {
       scratch.clear();
       d = fallback_kick(w);
       apply_kick_decision(d, act);
     }
     out = scratch;
-    last_kick_ = std::move(d);
+    last_kick_ = d;
+    last_kick_fallback_ = !ok;
   } else {
     const WorldView w(world_for(slots_[static_cast<std::size_t>(Slot::Move)], in));
     CommandSet scratch;
@@ -191,7 +194,8 @@ void PluginDecisionMaker::decide(const agent::DecisionInput& in, CommandSet& out
     Actions act(out, w);
     ViewDecision d;
     bool ok = false;
-    if (view_) ok = guarded(Slot::View, [&] { d = view_->decide(w, out); });
+    const KickDecision* kick = kicked ? &last_kick_ : nullptr;  // this cycle's, set above
+    if (view_) ok = guarded(Slot::View, [&] { d = view_->decide(w, out, kick); });
     else ++stats_[static_cast<std::size_t>(Slot::View)].fallbacks;
     if (!ok) d = fallback_view(w);
     apply_view_decision(d, act);
