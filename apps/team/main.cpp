@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
     }
     if (!o.belief_log.empty()) {
       std::error_code ec;
-      fs::create_directories(o.belief_log, ec);
+      if (!o.dry_run) fs::create_directories(o.belief_log, ec);
       args.insert(args.end(), {"--belief-log", o.belief_log});
     }
     args.insert(args.end(), o.extra.begin(), o.extra.end());

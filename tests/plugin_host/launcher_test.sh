@@ -27,6 +27,10 @@ head -n1 "$tmp/dry.txt" | grep -q -- "--goalie" || { echo "goalie not first"; ca
 tail -n1 "$tmp/dry.txt" | grep -q -- "fake-coach .*--port 6113$" || { echo "coach not last on port + 2"; cat "$tmp/dry.txt"; exit 1; }
 "$launcher" --team "$team" --player "$tmp/fake-player" --coach "$tmp/fake-coach" --dry-run --port 6111 --coach-port 7777 \
   | tail -n1 | grep -q -- "--port 7777$" || { echo "--coach-port not used"; exit 1; }
+# --belief-log DIR goes to every player, not to the coach.
+"$launcher" --team "$team" --player "$tmp/fake-player" --coach "$tmp/fake-coach" --dry-run --port 6111 --belief-log "$tmp/bel" > "$tmp/dry_bel.txt"
+[ "$(grep -c -- "fake-player .*--belief-log $tmp/bel" "$tmp/dry_bel.txt")" -eq 11 ] || { echo "--belief-log not given to 11 players"; cat "$tmp/dry_bel.txt"; exit 1; }
+tail -n1 "$tmp/dry_bel.txt" | grep -vq -- "--belief-log" || { echo "--belief-log given to the coach"; cat "$tmp/dry_bel.txt"; exit 1; }
 [ "$(grep -c -- "--goalie" "$tmp/calls.txt")" -eq 1 ] || { echo "one goalie expected"; cat "$tmp/calls.txt"; exit 1; }
 abs_team="$(cd "$(dirname "$team")" && pwd)/$(basename "$team")"
 [ "$(grep -c -- "^--team-config $abs_team --team Probe --host 127.0.0.1 --port 6111 --version 19" "$tmp/calls.txt")" -eq 11 ] \
