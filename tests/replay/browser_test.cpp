@@ -1,6 +1,7 @@
 // The replay in a real browser: Debian's chromium renders the page of a checked-in trimmed log
 // (and its players' belief logs) to PNG, and the pixels are checked where the log says things
-// are. Skips, saying why, when chromium is not installed (CHROMIUM names another binary).
+// are. Skips, saying why, when chromium is not installed (CHROMIUM names another binary; one
+// that does not exist skips too, e.g. CHROMIUM=none).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -37,7 +38,7 @@ struct Transform {
 };
 
 std::string chromium() {
-  if (const char* c = std::getenv("CHROMIUM"); c && *c) return c;
+  if (const char* c = std::getenv("CHROMIUM"); c && *c) return fs::exists(c) ? c : "";
   for (const char* p : {"/usr/bin/chromium", "/usr/bin/chromium-browser"})
     if (fs::exists(p)) return p;
   return {};
@@ -65,8 +66,8 @@ class BrowserTest : public ::testing::Test {
   void SetUp() override {
     browser_ = chromium();
     if (browser_.empty())
-      GTEST_SKIP() << "chromium is not installed (apt-get install chromium; or set CHROMIUM=/path/to/it): "
-                      "the replay's browser test needs it";
+      GTEST_SKIP() << "chromium is not installed (apt-get install chromium, or FULLBACK_BROWSER_TESTS=ON "
+                      "scripts/setup.sh; or set CHROMIUM=/path/to/it): the replay's browser test needs it";
     dir_ = fs::temp_directory_path() / ("replay_browser_test_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
     log_ = load_frame_log(kData + "/match.rcg");
