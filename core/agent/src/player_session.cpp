@@ -11,11 +11,13 @@
 #include <fullback/agent/command_legalizer.h>
 #include <fullback/agent/command_tracker.h>
 #include <fullback/agent/decision_timing.h>
+#include <fullback/agent/latency_histogram.h>
 #include <fullback/agent/log.h>
 #include <fullback/agent/udp_client.h>
 #include <fullback/protocol/decoder.h>
 #include <fullback/protocol/encoder.h>
 #include <fullback/world/accuracy_recorder.h>
+#include <fullback/world/belief_recorder.h>
 #include <fullback/world/fullstate_world_model.h>
 #include <fullback/world/world_model.h>
 
@@ -45,8 +47,10 @@ struct PlayerSession::Impl {
   CommandTracker tracker;
   DebugLog log;
   RunSummary summary;
+  LatencyHistogram latency;     // sense_body -> commands sent, per decision
   std::ofstream accuracy_csv;
   std::optional<world::AccuracyRecorder> accuracy;  // WM vs FWM each decision, when asked for
+  world::BeliefRecorder beliefs;                     // the WM each decision, for the replay
 
   Side side = Side::Neutral;
   int unum = 0;
@@ -91,10 +95,13 @@ struct PlayerSession::Impl {
 
   int finish(int code) {
     dm.on_exit();
+    beliefs.close();
     summary.cycles = timing.decisions();
     summary.missed = timing.missed();
     summary.late = timing.late();
     summary.lost_commands = tracker.lost();
+    summary.latency_p50_ms = latency.quantile(0.5);
+    summary.latency_p99_ms = latency.quantile(0.99);
     log.write(LogLevel::Info, "exit", "code=%d late_sees=%d unexpected_sees=%d see_wait=%.1fms", code, timing.late_sees(),
               timing.unexpected_sees(), timing.see_wait_ms());
     log.close();
@@ -133,7 +140,7 @@ struct PlayerSession::Impl {
         if (st == UdpClient::Recv::Timeout) break;
         const auto type = decoder.decode({rx.data(), n});
         if (type == protocol::MessageType::Init || type == protocol::MessageType::Reconnect) {
-          client.follow_last_sender();  // the dedicated port (protocol.md §1)
+          client.follow_last_sender();  // the dedicated port (docs/protocol.md §1)
           side = decoder.init().side;
           unum = type == protocol::MessageType::Init ? decoder.init().unum : opt.reconnect_unum;
           return -1;
@@ -273,6 +280,8 @@ struct PlayerSession::Impl {
     wm.prepare_decision();
     if (fwm.has_data()) fwm.prepare_decision();
     if (accuracy && fwm.has_data()) accuracy->record(wm.state(), fwm.state(), wm.state().self.pos_count == 0);
+    // No predictor reports a receiver to the session yet: 0 keeps the column for when one does.
+    if (beliefs.is_open()) beliefs.record(wm.state(), 0);
     if (log.enabled(LogLevel::Debug)) {
       const WorldState& w = wm.state();
       log.write(LogLevel::Debug, "world", "%s valid=%d mode=%s self=(%.2f,%.2f) body=%.1f neck=%.1f count=%d stamina=%.0f "
@@ -314,6 +323,7 @@ struct PlayerSession::Impl {
     tracker.on_sent(cmds);
     sent_since_sense = cmds;
     const double end = now_ms();
+    if (last_sense_at > 0) latency.add(end - last_sense_at);
     const int late_before = timing.late();
     timing.on_decided(end, trigger);
     if (timing.late() > late_before)
@@ -385,6 +395,10 @@ struct PlayerSession::Impl {
       accuracy_csv.open(path);
       if (accuracy_csv) accuracy.emplace(accuracy_csv);
       else console(LogLevel::Warn, "%s", "cannot write the accuracy file " + path);
+    }
+    if (!opt.belief_log_dir.empty()) {
+      const std::string path = opt.belief_log_dir + "/" + opt.team + "-" + std::to_string(unum) + ".belief";
+      if (const std::string err = beliefs.open(path, side, unum, opt.team); !err.empty()) console(LogLevel::Warn, "%s", err);
     }
     log.write(LogLevel::Info, "system", "connected as %c %d (%s), server port %d", side_char(side), unum,
               opt.goalie ? "goalie" : "player", client.peer_port());
