@@ -2,7 +2,8 @@
 each resumable (checkpoint.pt during training, result.json when done)."""
 import json
 import os
-from dataclasses import asdict
+import time
+from dataclasses import asdict, replace
 
 import numpy as np
 import torch
@@ -65,7 +66,7 @@ def train_one(data, run_dir, config, progress=None, heads=None, seed=2021):
         "split": {"train_rows": len(tr), "val_rows": len(va), "test_rows": len(te),
                   "train_matches": int(len(np.unique(train.match))),
                   "test_matches": int(len(np.unique(test.match)))},
-        "config": config.to_dict(), "heads": [h.name for h in heads],
+        "config": config.to_dict(), "heads": [h.name for h in heads], "outputs": H.width(heads),
         "figures": metrics.figures(pred, targets, test) if len(heads) == 7 else {},
         "baselines": metrics.baselines(train, test),
         "history": trained.history, "seconds": trained.seconds, "stopped": trained.stopped,
@@ -99,24 +100,40 @@ def finished(run_dir, config, fp):
         return None
     with open(path) as f:
         r = json.load(f)
-    return r if r.get("config") == config.to_dict() and r.get("data") == fp else None
+    if not r.get("config") or r.get("data") != fp:
+        return None
+    stored = TrainConfig(**{**r["config"], "hidden": tuple(r["config"]["hidden"])})
+    return r if stored.identity() == config.identity() else None
 
 
-def run_table6(source, out_dir, sortings, worlds, config, log=None):
-    """{(world, sorting): result} for every pair (skipping those already done)."""
+def run_table6(source, out_dir, sortings, worlds, config, log=None, budget_seconds=0.0, clock=time.monotonic):
+    """{(world, sorting): result} for every pair (skipping those already done).
+    `budget_seconds` (0: none): the whole plan's time; each net not started gets an equal
+    share of what is left (and at most config.max_seconds when that is set)."""
     plan = [(w, s) for w in worlds for s in sortings]
     progress = Progress(len(plan), config.max_epochs, config.max_seconds, write=log)
     results = {}
+    start, base = clock(), config
     for i, (world, sorting) in enumerate(plan):
+        if budget_seconds:
+            share = max(1.0, (budget_seconds - (clock() - start)) / (len(plan) - i))
+            limit = min(share, base.max_seconds) if base.max_seconds else share
+            config = replace(base, max_seconds=limit)
+            progress.max_seconds = limit
         name = run_name(world, sorting)
         progress.begin(i, name)
-        data = source.load(sorting, world)
-        if data is None:
-            progress.line(f"[{i + 1}/{len(plan)} {name}] no {world} columns in the dataset: skipped")
-            progress.finish(0.0)
-            continue
         run_dir = os.path.join(out_dir, "runs", name)
-        done = finished(run_dir, config, fingerprint(data))
+        # A source that can say what a load would hold lets a finished run be reused unread.
+        quick_fp = source.fingerprint(world) if hasattr(source, "fingerprint") else None
+        done = finished(run_dir, config, quick_fp) if quick_fp else None
+        data = None
+        if not done:
+            data = source.load(sorting, world)
+            if data is None:
+                progress.line(f"[{i + 1}/{len(plan)} {name}] no {world} columns in the dataset: skipped")
+                progress.finish(0.0)
+                continue
+            done = finished(run_dir, config, fingerprint(data))
         if done:
             progress.line(f"[{i + 1}/{len(plan)} {name}] done before: reused {run_dir}/{RESULT}")
             progress.finish(done["seconds"])

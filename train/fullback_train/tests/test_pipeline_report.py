@@ -68,7 +68,8 @@ class Table6(unittest.TestCase):
     def test_markdown_in_the_paper_layout(self):
         path = os.path.join(self.out, "table6.md")
         report.write_markdown(path, self.results, "preface line")
-        text = open(path).read()
+        with open(path) as f:
+            text = f.read()
         for title in ("Category", "Unum in Passes", "Index in Passes", "Description", "TargetPosition",
                       "FirstKickAngle", "FirstKickSpeed"):
             self.assertIn(f"| {title} (", text)
@@ -81,7 +82,8 @@ class Table6(unittest.TestCase):
     def test_csv_has_ours_paper_baseline_and_fwm_columns(self):
         path = os.path.join(self.out, "table6.csv")
         report.write_csv(path, self.results)
-        rows = list(csv.reader(open(path)))
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
         self.assertEqual(rows[0][:7], ["prediction", "type", "unit", "X_FK", "X_FK (paper)", "Unum", "Unum (paper)"])
         self.assertEqual(rows[0][-2:], ["FWM X_FK", "FWM Unum"])
         self.assertEqual(len(rows), 10)
@@ -129,3 +131,48 @@ class ProgressEstimate(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class Budget(unittest.TestCase):
+    def test_each_net_gets_a_share_of_what_is_left(self):
+        seen = []
+
+        class Source(synthetic.SyntheticSource):
+            def load(self, sorting, world):
+                now[0] += 10.0                     # every load "takes" 10 s
+                return super().load(sorting, world)
+
+        now = [0.0]
+        import fullback_train.pipeline as P
+        real = P.train_one
+
+        def spy(data, run_dir, config, progress=None, **kw):
+            seen.append(config.max_seconds)
+            return real(data, run_dir, config, progress, **kw)
+        P.train_one = spy
+        try:
+            with tempfile.TemporaryDirectory() as out:
+                run_table6(Source(rows=600, features=24), out, ["unum", "x"], ["noisy"],
+                           TrainConfig(hidden=(4,), max_epochs=1), log=lambda *_: None,
+                           budget_seconds=100.0, clock=lambda: now[0])
+        finally:
+            P.train_one = real
+        self.assertEqual(seen, [100.0 / 2, 90.0 / 1])   # the loads are part of the budget
+
+
+class ReuseUnread(unittest.TestCase):
+    def test_a_finished_run_is_reused_without_loading_its_data(self):
+        loads = []
+
+        class Counting(synthetic.SyntheticSource):
+            def load(self, sorting, world):
+                loads.append((sorting, world))
+                return super().load(sorting, world)
+
+        src = Counting(rows=600, features=24)
+        with tempfile.TemporaryDirectory() as out:
+            first = run_table6(src, out, ["unum"], ["noisy"], TINY, log=lambda *_: None)
+            self.assertEqual(loads, [("unum", "noisy")])
+            again = run_table6(src, out, ["unum"], ["noisy"], TINY, log=lambda *_: None)
+            self.assertEqual(loads, [("unum", "noisy")])
+            self.assertEqual(again, first)
