@@ -5,6 +5,7 @@ target_compile_definitions(match_test PRIVATE FAKE_SERVER="${CMAKE_CURRENT_SOURC
                            FULLBACK_MATCH_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/match"
                            FAKE_SBATCH="${CMAKE_CURRENT_SOURCE_DIR}/fake_sbatch.sh"
                            FAKE_SQUEUE="${CMAKE_CURRENT_SOURCE_DIR}/fake_squeue.sh"
+                           FAKE_SCANCEL="${CMAKE_CURRENT_SOURCE_DIR}/fake_scancel.sh"
                            FULLBACK_MATCH_TASK="$<TARGET_FILE:fullback-match-task>")
 add_dependencies(match_test fullback-match-task)
 gtest_discover_tests(match_test)

@@ -6,6 +6,7 @@
 #   FAKE_SLURM_LOSE_ONCE  match index whose first attempt is lost (a node failure)
 #   FAKE_SLURM_LOSE       match index that is lost on every attempt
 #   FAKE_SLURM_REFUSE     when set, refuse the job like sbatch does a bad partition
+#   FAKE_SLURM_HOLD       when set, the tasks stay queued until fake_scancel.sh cancels them
 state="${FAKE_SLURM_DIR:?}"
 mkdir -p "$state/queue"
 echo "$*" >> "$state/sbatch.log"
@@ -28,6 +29,7 @@ last="${array%%%*}"; last="${last#0-}"
 job=$(( $(cat "$state/job" 2>/dev/null || echo 0) + 1 ))
 echo "$job" > "$state/job"
 for k in $(seq 0 "$last"); do echo "$job $k" > "$state/queue/${job}_$k"; done
+if [ -n "${FAKE_SLURM_HOLD:-}" ]; then echo "$job"; exit 0; fi
 (
   for k in $(seq 0 "$last"); do
     index=$(sed -n "$((k + 1))p" "$list")

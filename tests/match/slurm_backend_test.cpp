@@ -11,7 +11,12 @@
 #include <map>
 #include <sstream>
 
+#include <chrono>
+#include <csignal>
+#include <thread>
+
 #include <netinet/in.h>
+#include <pthread.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -251,7 +256,7 @@ struct FakeCluster {
     SlurmOptions& s = cfg.backend.slurm;
     s.sbatch = FAKE_SBATCH;
     s.squeue = FAKE_SQUEUE;
-    s.scancel = "true";
+    s.scancel = FAKE_SCANCEL;
     s.task_binary = FULLBACK_MATCH_TASK;
     s.poll_seconds = 0.1;
     s.partition = "fast";
@@ -259,12 +264,14 @@ struct FakeCluster {
     s.cpus_per_task = 2;
   }
   ~FakeCluster() {
-    for (const char* v : {"FAKE_SLURM_DIR", "FAKE_SLURM_LOSE", "FAKE_SLURM_LOSE_ONCE", "FAKE_SLURM_REFUSE"})
+    for (const char* v :
+         {"FAKE_SLURM_DIR", "FAKE_SLURM_LOSE", "FAKE_SLURM_LOSE_ONCE", "FAKE_SLURM_REFUSE", "FAKE_SLURM_HOLD"})
       ::unsetenv(v);
     fs::remove_all(root);
   }
-  std::string sbatch_log() const {
-    std::ifstream in(root / "state" / "sbatch.log");
+  std::string sbatch_log() const { return state_file("sbatch.log"); }
+  std::string state_file(const char* name) const {
+    std::ifstream in(root / "state" / name);
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
@@ -365,6 +372,29 @@ TEST(SlurmBackend, ARefusedSubmissionMakesEveryMatchInvalidWithSbatchsMessage) {
               std::string::npos)
         << r.invalid_reason;
   }
+}
+
+TEST(SlurmBackend, AnInterruptCancelsTheJobsAndReportsWhatFinished) {
+  FakeCluster c("interrupt");
+  ::setenv("FAKE_SLURM_HOLD", "1", 1);  // the tasks wait in the queue for ever
+  c.cfg.matches = 3;
+  const pthread_t runner = ::pthread_self();
+  std::thread ctrl_c([runner] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ::pthread_kill(runner, SIGINT);
+  });
+  const auto results = run_series(c.cfg, nullptr);
+  ctrl_c.join();
+  ASSERT_EQ(results.size(), 3u);
+  for (const MatchResult& r : results) {
+    EXPECT_FALSE(r.valid);
+    EXPECT_EQ(r.invalid_reason, "series interrupted before its task finished");
+  }
+  EXPECT_EQ(c.state_file("scancel.log"), "1\n");  // the one job it submitted
+  // The signal was the runner's to take: this process is still here, its mask as before.
+  sigset_t now;
+  ::pthread_sigmask(SIG_SETMASK, nullptr, &now);
+  EXPECT_FALSE(sigismember(&now, SIGINT));
 }
 
 TEST(SlurmBackend, AMissingTaskBinaryIsNamedBeforeAnythingIsSubmitted) {

@@ -40,7 +40,9 @@ options:
   --shot-margin M       metres outside the posts that still count as a shot (default 1)
   --plot-script PATH    goal-distribution plotter (default: tools/plot_goals.py next to the source)
   -h, --help            this text
+)";
 
+constexpr std::string_view kBackendIntro = R"(
 where the matches run (-j and --base-port are for the local backend; a Slurm task finds free
 ports from --base-port on its node):
 )";
@@ -89,7 +91,7 @@ int main(int argc, char** argv) {
         return 2;
       case fullback::match::OptionParse::NotMine: break;
     }
-    if (a == "-h" || a == "--help") { std::cout << kUsage << fullback::match::backend_usage(); return 0; }
+    if (a == "-h" || a == "--help") { std::cout << kUsage << kBackendIntro << fullback::match::backend_usage(); return 0; }
     else if (a == "--left") cfg.left_cmd = value("--left");
     else if (a == "--right") cfg.right_cmd = value("--right");
     else if (a == "--left-name") cfg.left_name = value("--left-name");

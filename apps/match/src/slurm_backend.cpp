@@ -1,15 +1,15 @@
 #include <fullback/match/slurm_backend.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <thread>
 #include <utility>
 
+#include <pthread.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -73,7 +73,6 @@ std::string default_task_binary() {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
 struct CommandOutput {
   int status = -1;  ///< exit code, -1 when it could not run or was killed
@@ -108,6 +107,35 @@ std::string last_words(const fs::path& log) {
   return last;
 }
 
+/// Holds SIGINT and SIGTERM for the calling thread while the runner waits, so that Ctrl-C (or
+/// a job's own end) cancels the submitted tasks instead of leaving them on the cluster; the
+/// previous signal mask comes back with the object.
+class InterruptWatch {
+ public:
+  InterruptWatch() {
+    sigemptyset(&set_);
+    sigaddset(&set_, SIGINT);
+    sigaddset(&set_, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set_, &old_);
+  }
+  InterruptWatch(const InterruptWatch&) = delete;
+  InterruptWatch& operator=(const InterruptWatch&) = delete;
+  ~InterruptWatch() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+
+  /// Waits up to `seconds`; the signal's number when one came, else 0.
+  int wait(double seconds) {
+    timespec t{};
+    t.tv_sec = static_cast<time_t>(seconds);
+    t.tv_nsec = static_cast<long>((seconds - static_cast<double>(t.tv_sec)) * 1e9);
+    const int sig = sigtimedwait(&set_, nullptr, &t);
+    return sig > 0 ? sig : 0;
+  }
+
+ private:
+  sigset_t set_{};
+  sigset_t old_{};
+};
+
 /// One match's way through the queue.
 struct Task {
   int index = 0;
@@ -137,10 +165,17 @@ class SlurmRun {
     }
     std::vector<int> todo;
     for (int i = 0; i < cfg_.matches; ++i) todo.push_back(i);
+    InterruptWatch interrupts;
     submit(todo);
     int squeue_failures = 0;
     while (finished_ < cfg_.matches) {
-      std::this_thread::sleep_for(std::chrono::duration<double>(opt_.poll_seconds));
+      if (const int sig = interrupts.wait(opt_.poll_seconds)) {
+        std::fprintf(stderr, "\nslurm: %s, cancelling the series' jobs\n", sig == SIGINT ? "interrupted" : "terminated");
+        cancel_all();
+        for (Task& t : tasks_)
+          if (!t.done && !collect(t)) finish_invalid(t, "series interrupted before its task finished");
+        break;
+      }
       std::set<std::pair<long, int>> queued;
       const CommandOutput q = run_command(opt_.squeue + " --me -h -r -o '%F %K'");
       if (q.status != 0) {
@@ -321,7 +356,13 @@ class SlurmRun {
   }
 
   void cancel_all() {
-    for (long job : jobs_) run_command(opt_.scancel + " " + std::to_string(job));
+    if (jobs_.empty()) return;
+    std::string cmd = opt_.scancel;
+    for (long job : jobs_) {
+      cmd += ' ';
+      cmd += std::to_string(job);
+    }
+    run_command(cmd);
   }
 
   std::vector<MatchResult> sorted() {
