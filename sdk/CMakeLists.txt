@@ -6,6 +6,10 @@ add_library(fullback_sdk SHARED
   src/world_view.cpp
   src/actions.cpp
   src/behaviours.cpp
+  src/kick_decision.cpp
+  src/features/schema.cpp
+  src/features/extractor.cpp
+  src/features/sorting.cpp
   src/plugin_params.cpp
 )
 add_library(Fullback::sdk ALIAS fullback_sdk)
@@ -57,7 +61,7 @@ install(FILES
   ${PROJECT_SOURCE_DIR}/cmake/FullbackPluginHelpers.cmake
   DESTINATION ${FULLBACK_CMAKE_INSTALL_DIR})
 
-# Skills (issue #5): physics helpers and body skills over a WorldState.
+# Skills: physics helpers and body skills over a WorldState.
 target_sources(fullback_sdk PRIVATE
   src/skills/physics.cpp
   src/skills/turn_to.cpp
