@@ -32,7 +32,7 @@ for k in $(seq 0 "$last"); do echo "$job $k" > "$state/queue/${job}_$k"; done
 if [ -n "${FAKE_SLURM_HOLD:-}" ]; then echo "$job"; exit 0; fi
 (
   for k in $(seq 0 "$last"); do
-    index=$(sed -n "$((k + 1))p" "$list")
+    index=$(sed -n "$((k + 1))p" "$list" | cut -d' ' -f2)  # "ITEM INDEX SPEC"
     out=$(echo "$output" | sed "s/%A/$job/; s/%a/$k/")
     if [ "$index" = "${FAKE_SLURM_LOSE:-x}" ] || { [ "$index" = "${FAKE_SLURM_LOSE_ONCE:-x}" ] && [ "$attempt" = 1 ]; }; then
       echo "slurmstepd: error: *** JOB $job ON fake CANCELLED DUE TO NODE FAILURE ***" > "$out"

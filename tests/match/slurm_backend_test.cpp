@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -282,7 +283,8 @@ struct FakeCluster {
     for (const auto& e : fs::directory_iterator(fs::path(cfg.out_dir) / "slurm")) {
       if (e.path().extension() != ".list") continue;
       std::ifstream in(e.path());
-      for (int i = 0; in >> i;) ++n[i];
+      std::string line;
+      while (std::getline(in, line)) ++n[std::stoi(line.substr(line.find(' ') + 1))];  // "ITEM INDEX SPEC"
     }
     return n;
   }
@@ -372,6 +374,38 @@ TEST(SlurmBackend, ARefusedSubmissionMakesEveryMatchInvalidWithSbatchsMessage) {
               std::string::npos)
         << r.invalid_reason;
   }
+}
+
+TEST(SlurmBackend, ABatchPlaysMatchesOfSeveralSeriesInOneArray) {
+  FakeCluster c("batch");
+  MatchBatch batch;
+  RunnerConfig a = c.cfg, b = c.cfg;
+  a.out_dir = (c.root / "arm_a").string();
+  a.matches = 2;
+  b.out_dir = (c.root / "arm_b").string();
+  b.matches = 1;
+  b.alternate_sides = false;
+  batch.series = {a, b};
+  batch.matches = {{0, 0}, {1, 0}, {0, 1}};
+  batch.work_dir = c.root / "work";
+  std::vector<std::size_t> finished;
+  const auto results = run_slurm_batch(c.cfg.backend.slurm, batch, [&](std::size_t item, const MatchResult& r) {
+    finished.push_back(item);
+    EXPECT_EQ(r.index, batch.matches[item].index);
+  });
+  ASSERT_EQ(results.size(), 3u);
+  EXPECT_EQ(c.submissions(), 1);
+  std::sort(finished.begin(), finished.end());
+  EXPECT_EQ(finished, (std::vector<std::size_t>{0, 1, 2}));
+  EXPECT_EQ(results[0].index, 0);
+  EXPECT_EQ(results[1].index, 0);
+  EXPECT_EQ(results[2].index, 1);
+  for (const MatchResult& r : results) EXPECT_TRUE(r.valid) << r.invalid_reason;
+  EXPECT_TRUE(results[2].under_test_on_right);  // series a alternates: its match 1 is on the right
+  EXPECT_TRUE(fs::exists(c.root / "arm_a" / "match_0" / "result.toml"));
+  EXPECT_TRUE(fs::exists(c.root / "arm_a" / "match_1" / "result.toml"));
+  EXPECT_TRUE(fs::exists(c.root / "arm_b" / "match_0" / "result.toml"));
+  EXPECT_TRUE(fs::exists(c.root / "work" / "logs" / "match_2.log"));
 }
 
 TEST(SlurmBackend, AnInterruptCancelsTheJobsAndReportsWhatFinished) {

@@ -138,7 +138,7 @@ class InterruptWatch {
 
 /// One match's way through the queue.
 struct Task {
-  int index = 0;
+  std::size_t item = 0;    ///< its place in the batch
   int attempts = 0;        ///< submissions so far
   long job = -1;           ///< array job of the current attempt
   int array_index = 0;     ///< its task id in that array
@@ -149,26 +149,27 @@ struct Task {
 
 class SlurmRun {
  public:
-  SlurmRun(const SlurmOptions& opt, const RunnerConfig& cfg, const ProgressFn& progress)
-      : opt_(opt), cfg_(cfg), progress_(progress) {}
+  SlurmRun(const SlurmOptions& opt, const MatchBatch& batch, const MatchDoneFn& done)
+      : opt_(opt), batch_(batch), done_(done) {}
 
   std::vector<MatchResult> run() {
-    out_ = fs::absolute(cfg_.out_dir);
-    dir_ = out_ / "slurm";
+    const std::size_t n = batch_.matches.size();
+    dir_ = fs::absolute(batch_.work_dir);
     logs_ = dir_ / "logs";
-    tasks_.resize(static_cast<std::size_t>(std::max(0, cfg_.matches)));
-    for (int i = 0; i < cfg_.matches; ++i) tasks_[static_cast<std::size_t>(i)].index = i;
-    if (cfg_.matches <= 0) return {};
+    results_.resize(n);
+    tasks_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) tasks_[k].item = k;
+    if (n == 0) return {};
     if (std::string why = prepare(); !why.empty()) {
       for (Task& t : tasks_) finish_invalid(t, why);
-      return sorted();
+      return std::move(results_);
     }
-    std::vector<int> todo;
-    for (int i = 0; i < cfg_.matches; ++i) todo.push_back(i);
+    std::vector<std::size_t> todo;
+    for (std::size_t k = 0; k < n; ++k) todo.push_back(k);
     InterruptWatch interrupts;
     submit(todo);
     int squeue_failures = 0;
-    while (finished_ < cfg_.matches) {
+    while (finished_ < n) {
       if (const int sig = interrupts.wait(opt_.poll_seconds)) {
         std::fprintf(stderr, "\nslurm: %s, cancelling the series' jobs\n", sig == SIGINT ? "interrupted" : "terminated");
         cancel_all();
@@ -195,7 +196,7 @@ class SlurmRun {
       long job = 0;
       int k = 0;
       while (in >> job >> k) queued.insert({job, k});
-      std::vector<int> again;
+      std::vector<std::size_t> again;
       for (Task& t : tasks_) {
         if (t.done) continue;
         if (collect(t)) continue;
@@ -206,27 +207,34 @@ class SlurmRun {
         // Out of the queue without a result: give a shared file system two polls to show it.
         if (++t.missing_polls < 2) continue;
         t.last_failure = failure_of(t);
-        if (t.attempts <= opt_.max_retries) again.push_back(t.index);
+        if (t.attempts <= opt_.max_retries) again.push_back(t.item);
         else
           finish_invalid(t, "slurm task failed " + std::to_string(t.attempts) + " times (last: " + t.last_failure +
-                                "); log: " + match_log(t.index).string());
+                                "); log: " + match_log(t.item).string());
       }
       if (!again.empty()) {
         std::fprintf(stderr, "\nslurm: %zu task(s) left no result, submitting them again\n", again.size());
         submit(again);
       }
     }
-    return sorted();
+    return std::move(results_);
   }
 
  private:
-  fs::path result_file(int index) const { return out_ / ("match_" + std::to_string(index)) / "result.toml"; }
-  fs::path match_log(int index) const { return logs_ / ("match_" + std::to_string(index) + ".log"); }
+  const BatchMatch& match_of(std::size_t item) const { return batch_.matches[item]; }
+  fs::path result_file(std::size_t item) const {
+    const BatchMatch& m = match_of(item);
+    return fs::absolute(batch_.series[m.series].out_dir) / ("match_" + std::to_string(m.index)) / "result.toml";
+  }
+  fs::path match_log(std::size_t item) const { return logs_ / ("match_" + std::to_string(item) + ".log"); }
   fs::path job_log(long job, int k) const {
     return logs_ / ("job_" + std::to_string(job) + "_" + std::to_string(k) + ".out");
   }
+  fs::path spec_file(std::size_t series) const {
+    return batch_.series.size() == 1 ? dir_ / "series.toml" : dir_ / ("series_" + std::to_string(series) + ".toml");
+  }
 
-  /// Writes the series and the task script; returns why the series cannot be submitted, or "".
+  /// Writes the series and the task script; returns why the batch cannot be submitted, or "".
   std::string prepare() {
     std::error_code ec;
     fs::create_directories(logs_, ec);
@@ -235,33 +243,36 @@ class SlurmRun {
     if (task_bin.empty()) return "cannot find fullback-match-task (give --task-binary)";
     task_bin = fs::absolute(task_bin).string();
     if (::access(task_bin.c_str(), X_OK) != 0) return "task binary " + task_bin + " is not an executable file";
-    // A result from an earlier series in the same folder must not count for this one.
-    for (int i = 0; i < cfg_.matches; ++i) {
-      fs::remove(result_file(i), ec);
-      fs::remove(match_log(i), ec);
+    for (const BatchMatch& m : batch_.matches)
+      if (m.series >= batch_.series.size() || m.index < 0 || m.index >= batch_.series[m.series].matches)
+        return "match " + std::to_string(m.index) + " of series " + std::to_string(m.series) + " is not in the batch";
+    // A result from an earlier run in the same folders must not count for this one.
+    for (std::size_t k = 0; k < batch_.matches.size(); ++k) {
+      fs::remove(result_file(k), ec);
+      fs::remove(match_log(k), ec);
     }
-    RunnerConfig spec = cfg_;
-    spec.out_dir = out_.string();
-    spec_ = dir_ / "series.toml";
-    {
-      std::ofstream f(spec_);
+    for (std::size_t s = 0; s < batch_.series.size(); ++s) {
+      RunnerConfig spec = batch_.series[s];
+      spec.out_dir = fs::absolute(spec.out_dir).string();
+      std::ofstream f(spec_file(s));
       write_series_spec(f, spec);
-      if (!f) return "cannot write " + spec_.string();
+      if (!f) return "cannot write " + spec_file(s).string();
     }
     script_ = dir_ / "task.sh";
     std::ofstream s(script_);
     s << "#!/bin/sh\n"
-         "# One match of the series per array task (fullback-match --backend slurm).\n"
-         "# $1: the submission's list of match indices (line k+1 for array task k); $2: the attempt.\n"
-         "index=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" \"$1\")\n"
-         "if [ -z \"$index\" ]; then echo \"no match for array task $SLURM_ARRAY_TASK_ID in $1\" >&2; exit 2; fi\n"
+         "# One match per array task (fullback-match --backend slurm).\n"
+         "# $1: the submission's list, line k+1 for array task k: \"ITEM INDEX SPEC\" (match INDEX\n"
+         "# of the series in SPEC, the batch's ITEM-th match); $2: the attempt.\n"
+         "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" \"$1\")\n"
+         "if [ -z \"$line\" ]; then echo \"no match for array task $SLURM_ARRAY_TASK_ID in $1\" >&2; exit 2; fi\n"
+         "item=${line%% *}; rest=${line#* }; index=${rest%% *}; spec=${rest#* }\n"
          "log="
       << shell_quote(logs_.string())
-      << "/match_$index.log\n"
+      << "/match_$item.log\n"
          "echo \"== attempt $2 on $(hostname) job ${SLURM_ARRAY_JOB_ID:-?} task $SLURM_ARRAY_TASK_ID\" >> \"$log\"\n"
          "exec "
-      << shell_quote(task_bin) << " --spec " << shell_quote(spec_.string())
-      << " --index \"$index\" >> \"$log\" 2>&1\n";
+      << shell_quote(task_bin) << " --spec \"$spec\" --index \"$index\" >> \"$log\" 2>&1\n";
     s.close();
     if (!s) return "cannot write " + script_.string();
     fs::permissions(script_, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
@@ -270,18 +281,20 @@ class SlurmRun {
   }
 
   /// Submits the matches in arrays of at most max_array_size tasks.
-  void submit(const std::vector<int>& indices) {
+  void submit(const std::vector<std::size_t>& items) {
     const std::size_t chunk = static_cast<std::size_t>(std::max(1, opt_.max_array_size));
-    for (std::size_t b = 0; b < indices.size(); b += chunk) {
-      const std::vector<int> part(indices.begin() + static_cast<long>(b),
-                                  indices.begin() + static_cast<long>(std::min(indices.size(), b + chunk)));
+    for (std::size_t b = 0; b < items.size(); b += chunk) {
+      const std::vector<std::size_t> part(items.begin() + static_cast<long>(b),
+                                          items.begin() + static_cast<long>(std::min(items.size(), b + chunk)));
       const fs::path list = dir_ / ("submission_" + std::to_string(submissions_++) + ".list");
+      int attempt = 0;
       {
         std::ofstream f(list);
-        for (int i : part) f << i << '\n';
+        for (std::size_t k : part) {
+          f << k << ' ' << match_of(k).index << ' ' << spec_file(match_of(k).series).string() << '\n';
+          attempt = std::max(attempt, tasks_[k].attempts);
+        }
       }
-      int attempt = 0;
-      for (int i : part) attempt = std::max(attempt, tasks_[static_cast<std::size_t>(i)].attempts);
       const std::string cmd = sbatch_command(opt_, static_cast<int>(part.size()), fs::current_path().string(),
                                              (logs_ / "job_%A_%a.out").string(),
                                              {script_.string(), list.string(), std::to_string(attempt + 1)});
@@ -290,8 +303,8 @@ class SlurmRun {
       if (job < 0) {
         const std::string why = "sbatch failed: " + first_line(r.text.empty() ? "exit " + std::to_string(r.status) : r.text);
         std::fprintf(stderr, "slurm: %s\n", why.c_str());
-        for (int i : part) {
-          Task& t = tasks_[static_cast<std::size_t>(i)];
+        for (std::size_t k : part) {
+          Task& t = tasks_[k];
           ++t.attempts;
           t.last_failure = why;
           // Nothing was queued: the next poll sees it missing and decides on a retry.
@@ -302,11 +315,11 @@ class SlurmRun {
       }
       std::fprintf(stderr, "slurm: job %ld, %zu match task(s)\n", job, part.size());
       jobs_.push_back(job);
-      for (std::size_t k = 0; k < part.size(); ++k) {
-        Task& t = tasks_[static_cast<std::size_t>(part[k])];
+      for (std::size_t i = 0; i < part.size(); ++i) {
+        Task& t = tasks_[part[i]];
         ++t.attempts;
         t.job = job;
-        t.array_index = static_cast<int>(k);
+        t.array_index = static_cast<int>(i);
         t.missing_polls = 0;
       }
     }
@@ -314,12 +327,12 @@ class SlurmRun {
 
   /// Takes the task's result when its file is there; true when the task is finished.
   bool collect(Task& t) {
-    const fs::path f = result_file(t.index);
+    const fs::path f = result_file(t.item);
     std::error_code ec;
     if (!fs::exists(f, ec)) return false;
     MatchResult r;
     const std::string err = read_match_result(f.string(), r);
-    if (!err.empty() || r.index != t.index) {
+    if (!err.empty() || r.index != match_of(t.item).index) {
       // A broken result is a failed task: it is run again like one that left none.
       fs::remove(f, ec);
       t.missing_polls = 1;
@@ -335,7 +348,7 @@ class SlurmRun {
     // Slurm's own words (time limit, node failure, cancel) are in the job's output file, the
     // task's in its match log.
     std::string why = t.job >= 0 ? last_words(job_log(t.job, t.array_index)) : "";
-    const std::string task = last_words(match_log(t.index));
+    const std::string task = last_words(match_log(t.item));
     if (!task.empty()) why = why.empty() ? task : why + " / " + task;
     if (why.empty()) why = "no result and no output (cancelled, node failure or time limit?)";
     return why;
@@ -343,14 +356,14 @@ class SlurmRun {
 
   void finish(Task& t, MatchResult r) {
     t.done = true;
-    results_.push_back(std::move(r));
+    results_[t.item] = std::move(r);
     ++finished_;
-    if (progress_) progress_(results_, cfg_.matches);
+    if (done_) done_(t.item, results_[t.item]);
   }
 
   void finish_invalid(Task& t, const std::string& why) {
     MatchResult r;
-    r.index = t.index;
+    r.index = match_of(t.item).index;
     r.invalid_reason = why;
     finish(t, std::move(r));
   }
@@ -365,27 +378,35 @@ class SlurmRun {
     run_command(cmd);
   }
 
-  std::vector<MatchResult> sorted() {
-    std::sort(results_.begin(), results_.end(),
-              [](const MatchResult& a, const MatchResult& b) { return a.index < b.index; });
-    return std::move(results_);
-  }
-
   const SlurmOptions& opt_;
-  const RunnerConfig& cfg_;
-  const ProgressFn& progress_;
-  fs::path out_, dir_, logs_, spec_, script_;
+  const MatchBatch& batch_;
+  const MatchDoneFn& done_;
+  fs::path dir_, logs_, script_;
   std::vector<Task> tasks_;
   std::vector<MatchResult> results_;
   std::vector<long> jobs_;
-  int finished_ = 0;
+  std::size_t finished_ = 0;
   int submissions_ = 0;
 };
 
 }  // namespace
 
+std::vector<MatchResult> run_slurm_batch(const SlurmOptions& options, const MatchBatch& batch,
+                                         const MatchDoneFn& done) {
+  return SlurmRun(options, batch, done).run();
+}
+
 std::vector<MatchResult> SlurmBackend::run(const RunnerConfig& cfg, const ProgressFn& progress) {
-  return SlurmRun(opt_, cfg, progress).run();
+  MatchBatch batch;
+  batch.series = {cfg};
+  for (int i = 0; i < cfg.matches; ++i) batch.matches.push_back({0, i});
+  batch.work_dir = fs::path(cfg.out_dir) / "slurm";
+  // Progress in finishing order, as the local backend reports it; the result in match order.
+  std::vector<MatchResult> done;
+  return run_slurm_batch(opt_, batch, [&](std::size_t, const MatchResult& r) {
+    done.push_back(r);
+    if (progress) progress(done, cfg.matches);
+  });
 }
 
 }  // namespace fullback::match
