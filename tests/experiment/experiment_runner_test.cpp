@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 namespace fullback::experiment {
@@ -54,7 +55,7 @@ TEST(ExperimentRunner, PlaysFromTheArmsViewAndAReRunPlaysOnlyTheMissingMatches) 
   const fs::path out = fs::temp_directory_path() / "fullback_experiment_runner_test";
   fs::remove_all(out);
   ExperimentConfig c = config(out);
-  const RunOptions o{"/nonexistent-build", false};
+  const RunOptions o{"/nonexistent-build", false, {}};
   RunProgress last;
   auto records = run_experiment(c, o, [&](const RunProgress& p) { last = p; });
   EXPECT_EQ(last.to_play, 2);
@@ -88,6 +89,52 @@ TEST(ExperimentRunner, PlaysFromTheArmsViewAndAReRunPlaysOnlyTheMissingMatches) 
   c.half_time_seconds = 5;
   c.opponent.team_name = "Other";  // another opponent neither
   EXPECT_EQ(stored_records(c, o)[0].size(), 0u);
+  fs::remove_all(out);
+}
+
+TEST(ExperimentRunner, OnSlurmEveryMissingMatchGoesToTheClusterAtOnceWithTheSameRecords) {
+  const fs::path out = fs::temp_directory_path() / "fullback_experiment_runner_slurm_test";
+  fs::remove_all(out);
+  fs::create_directories(out / "fake-slurm");
+  ::setenv("FAKE_SLURM_DIR", (out / "fake-slurm").c_str(), 1);  // tests/match/fake_sbatch.sh
+  ExperimentConfig c = config(out / "exp");
+  RunOptions o{"/nonexistent-build", false, {}};
+  o.backend.kind = match::BackendKind::Slurm;
+  o.backend.slurm.sbatch = FAKE_SBATCH;
+  o.backend.slurm.squeue = FAKE_SQUEUE;
+  o.backend.slurm.scancel = FAKE_SCANCEL;
+  o.backend.slurm.task_binary = FULLBACK_MATCH_TASK;
+  o.backend.slurm.poll_seconds = 0.2;
+  RunProgress last;
+  int calls = 0;
+  const auto records = run_experiment(c, o, [&](const RunProgress& p) {
+    last = p;
+    ++calls;
+  });
+  ::unsetenv("FAKE_SLURM_DIR");
+  EXPECT_EQ(calls, 3);  // the start, then each match
+  EXPECT_EQ(last.played, 2);
+  ASSERT_EQ(records.size(), 1u);
+  ASSERT_EQ(records[0].size(), 2u);
+  const MatchRecord& m0 = records[0][0];
+  const MatchRecord& m1 = records[0][1];
+  ASSERT_TRUE(m0.result.valid) << m0.result.invalid_reason;
+  ASSERT_TRUE(m1.result.valid) << m1.result.invalid_reason;
+  EXPECT_EQ(m0.result.goals_for, 2);
+  EXPECT_EQ(m1.result.goals_for, 1);
+  EXPECT_TRUE(m1.result.under_test_on_right);
+  EXPECT_EQ(m1.result.index, 1);
+  EXPECT_NEAR(m1.arm_latency.p50_ms, 0.3, 1e-9);
+  EXPECT_TRUE(fs::exists(out / "exp" / "arm_one" / "match_1" / "result.txt"));
+  EXPECT_TRUE(fs::exists(out / "exp" / "arm_one" / "match_1" / "match_0" / "result.toml"));
+  // One array with both matches.
+  EXPECT_TRUE(fs::exists(out / "exp" / "slurm" / "submission_0.list"));
+  EXPECT_FALSE(fs::exists(out / "exp" / "slurm" / "submission_1.list"));
+  // A re-run reads the stored records and submits nothing.
+  const auto again = run_experiment(c, o, [&](const RunProgress& p) { last = p; });
+  EXPECT_EQ(last.reused, 2);
+  EXPECT_EQ(last.to_play, 0);
+  EXPECT_FALSE(fs::exists(out / "exp" / "slurm" / "submission_1.list"));
   fs::remove_all(out);
 }
 

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include <fullback/match/match_runner.h>
+#include <fullback/match/slurm_backend.h>
 
 namespace fullback::experiment {
 
@@ -67,8 +68,9 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
-MatchRecord play(const ExperimentConfig& c, const PlannedMatch& m, const std::string& server, int slot,
-                 const RunOptions& o) {
+/// The one-match series a planned match is, on ports from c.base_port + 10 slot.
+match::RunnerConfig runner_config(const ExperimentConfig& c, const PlannedMatch& m, const std::string& server,
+                                  int slot, const RunOptions& o) {
   const MatchSetup s = setup_for(c, m);
   match::RunnerConfig rc;
   rc.server = server;
@@ -85,9 +87,13 @@ MatchRecord play(const ExperimentConfig& c, const PlannedMatch& m, const std::st
   rc.alternate_sides = false;  // the plan alternates
   rc.timeout_seconds = c.timeout_seconds;
   rc.out_dir = m.dir.string();
-  fs::create_directories(m.dir);
-  const auto results = match::run_series(rc, nullptr);
+  rc.backend = o.backend;
+  return rc;
+}
 
+/// The record of a played match (its result from the runner, read from the arm's view).
+MatchRecord record_of(const ExperimentConfig& c, const PlannedMatch& m, const std::string& server, const RunOptions& o,
+                      const std::vector<match::MatchResult>& results) {
   MatchRecord r;
   r.half_time_seconds = c.half_time_seconds;
   r.server = server;
@@ -117,6 +123,37 @@ MatchRecord play(const ExperimentConfig& c, const PlannedMatch& m, const std::st
   }
   write_record(m.dir / "result.txt", r);
   return r;
+}
+
+MatchRecord play(const ExperimentConfig& c, const PlannedMatch& m, const std::string& server, int slot,
+                 const RunOptions& o) {
+  match::RunnerConfig rc = runner_config(c, m, server, slot, o);
+  rc.backend.kind = match::BackendKind::Local;
+  fs::create_directories(m.dir);
+  return record_of(c, m, server, o, match::run_series(rc, nullptr));
+}
+
+/// All missing matches as one Slurm batch (each a one-match series in its own folder), so the
+/// cluster gets them at once instead of `jobs` at a time.
+void play_on_slurm(const ExperimentConfig& c, const std::vector<PlannedMatch>& plan, const std::vector<std::size_t>& todo,
+                   const std::string& server, const RunOptions& o, std::vector<std::optional<MatchRecord>>& got,
+                   RunProgress& p, const RunProgressFn& progress) {
+  match::MatchBatch batch;
+  for (std::size_t t = 0; t < todo.size(); ++t) {
+    const PlannedMatch& m = plan[todo[t]];
+    fs::create_directories(m.dir);
+    batch.series.push_back(runner_config(c, m, server, 0, o));
+    batch.matches.push_back({t, 0});
+  }
+  batch.work_dir = fs::path(c.out_dir) / "slurm";
+  match::run_slurm_batch(o.backend.slurm, batch, [&](std::size_t t, const match::MatchResult& result) {
+    const std::size_t i = todo[t];
+    got[i] = record_of(c, plan[i], server, o, {result});
+    ++p.played;
+    p.last = &plan[i];
+    p.last_record = &*got[i];
+    if (progress) progress(p);
+  });
 }
 
 std::vector<std::vector<MatchRecord>> collect(const ExperimentConfig& c, const std::vector<PlannedMatch>& plan,
@@ -154,6 +191,10 @@ std::vector<std::vector<MatchRecord>> run_experiment(const ExperimentConfig& c, 
   }
   p.to_play = static_cast<int>(todo.size());
   if (progress) progress(p);
+  if (o.backend.kind == match::BackendKind::Slurm) {
+    if (!todo.empty()) play_on_slurm(c, plan, todo, server, o, got, p, progress);
+    return collect(c, plan, got);
+  }
   std::mutex mu;
   std::atomic<std::size_t> next{0};
   const int jobs = std::max(1, std::min<int>(c.jobs, static_cast<int>(todo.size())));

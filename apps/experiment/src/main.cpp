@@ -41,6 +41,9 @@ options (override the file, for a quick look):
   --keep-logs      keep each match's .rcg game log (by default it is deleted once counted)
   --plot-script P  goal-distribution plotter (default: tools/plot_experiment.py next to the source)
   -h, --help       this text
+
+where the matches run (run only; --jobs is for the local backend, slurm submits every missing
+match at once):
 )";
 
 /// The build tree: fullback-experiment lives in <build>/bin.
@@ -86,7 +89,7 @@ void write_reports(const ex::ExperimentConfig& c, const std::string& server,
 
 int main(int argc, char** argv) {
   if (argc >= 2 && (std::string_view(argv[1]) == "-h" || std::string_view(argv[1]) == "--help")) {
-    std::cout << kUsage;
+    std::cout << kUsage << fullback::match::backend_usage();
     return 0;
   }
   if (argc < 3) {
@@ -102,6 +105,7 @@ int main(int argc, char** argv) {
   int matches = -1, half_time = -1, jobs = -1;
   std::string out, server_override, opponent_cmd, opponent_name;
   bool keep_logs = false;
+  fullback::match::BackendOptions backend;
   std::string plot_script = FULLBACK_SOURCE_DIR "/tools/plot_experiment.py";
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
@@ -112,7 +116,15 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "-h" || a == "--help") { std::cout << kUsage; return 0; }
+    std::string backend_error;
+    switch (fullback::match::parse_backend_option(argc, argv, i, backend, backend_error)) {
+      case fullback::match::OptionParse::Ok: continue;
+      case fullback::match::OptionParse::Error:
+        std::fprintf(stderr, "fullback-experiment: %s\n", backend_error.c_str());
+        return 2;
+      case fullback::match::OptionParse::NotMine: break;
+    }
+    if (a == "-h" || a == "--help") { std::cout << kUsage << fullback::match::backend_usage(); return 0; }
     else if (a == "--matches" || a == "-n") matches = integer(a, value(), 1);
     else if (a == "--half-time") half_time = integer(a, value(), 1);
     else if (a == "--jobs" || a == "-j") jobs = integer(a, value(), 1);
@@ -153,7 +165,7 @@ int main(int argc, char** argv) {
         return 2;
       }
   }
-  const ex::RunOptions opt{build, keep_logs};
+  const ex::RunOptions opt{build, keep_logs, backend};
   const std::string server = ex::resolve_server(c.server, build);
 
   if (verb == "plan") {

@@ -11,6 +11,7 @@
 
 #include <fullback/experiment/experiment_config.h>
 #include <fullback/experiment/match_record.h>
+#include <fullback/match/backend_options.h>
 
 namespace fullback::experiment {
 
@@ -55,6 +56,9 @@ using RunProgressFn = std::function<void(const RunProgress&)>;
 struct RunOptions {
   std::filesystem::path build_dir;
   bool keep_game_logs = false;  ///< the .rcg files are large; the record keeps what the report needs
+  /// Local: `jobs` matches at once here. Slurm: every missing match in one batch of array jobs
+  /// (docs/cluster.md), the experiment's folder on a shared file system.
+  match::BackendOptions backend;
 };
 
 /// Plays the missing matches and returns every arm's records (stored and new), in match order.
