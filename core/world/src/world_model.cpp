@@ -100,95 +100,116 @@ void WorldModel::predict_ball(const protocol::SenseBodyMessage& sb, bool kicked,
 }
 
 void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const CommandSet& last_sent) {
-  const ServerParams& sp = params_->server;
-  const PlayerType& type = params_->type(state_.self.type_id);
   const bool first = !have_sense_body_;
   state_.stoppage_steps = (!first && sb.time == last_sb_time_) ? state_.stoppage_steps + 1 : 0;
   state_.time = sb.time;
   consume_heard();
+  const ExecutedCommands ran = executed_commands(sb, first);
+  // Every sense_body follows exactly one server step: dead-reckon self, then ball and players.
+  update_self_angles(sb, last_sent, ran, first);
+  update_self_motion(sb, last_sent, ran);
+  apply_kick_off_placement();
+  if (pos_count_ < kNeverSeen) ++pos_count_;
+  if (body_count_ < kNeverSeen) ++body_count_;
+  predict_ball_and_players(sb, last_sent, ran.kicked);
+  update_stamina(sb, first);
+  copy_body_sensor(sb);
+  have_sense_body_ = true;
+  last_sb_time_ = sb.time;
+  export_state();
+}
 
-  // Which of last cycle's commands the server executed (sense_body counters).
-  const bool kicked = !first && sb.kick_count > counts_[0];
-  const bool turned = !first && sb.turn_count > counts_[2];
-  const bool necked = !first && sb.turn_neck_count > counts_[3];
-  const bool moved = !first && sb.move_count > counts_[4];
-  const bool dashed = !first && sb.dash_count > counts_[1];
-  counts_[0] = sb.kick_count;
-  counts_[1] = sb.dash_count;
-  counts_[2] = sb.turn_count;
-  counts_[3] = sb.turn_neck_count;
-  counts_[4] = sb.move_count;
-  counts_[5] = sb.tackle_count;
-
-  {  // every sense_body follows exactly one server step
-    // Turn: the speed that divides the moment is last cycle's post-step speed.
-    if (turned) {
-      if (const Turn* t = std::get_if<Turn>(&last_sent.body)) {
-        const double amount = turn_amount(t->moment, speed_, type, sp);
-        body_ = normalize_deg(body_ + amount);
-        const double noise = sp.player_rand * std::fabs(amount);
-        face_var_ += noise * noise / 3.0 + 0.01;
-      } else {
-        face_var_ += 100.0;  // a turn we do not know about
-      }
-    }
-    // Neck: dead-reckon exactly, keep it only while consistent with the truncated report.
-    double neck_pred = neck_;
-    if (necked && last_sent.turn_neck) neck_pred = neck_after_turn(neck_, last_sent.turn_neck->moment, sp);
-    const double n = std::isfinite(sb.neck) ? std::clamp(sb.neck, sp.minneckang, sp.maxneckang) : neck_;
-    const double lo = n > 0 ? n : n < 0 ? n - 1.0 : -1.0;
-    const double hi = n > 0 ? n + 1.0 : n < 0 ? n : 1.0;
-    neck_ = (neck_pred >= lo - 0.01 && neck_pred <= hi + 0.01) ? neck_pred : untruncate(n);
-    if (sb.time == 0 && first) body_ = sign_ < 0 ? 180.0 : 0.0;  // every player faces global 0 at connection
-    if (first) { have_face_ = true; face_var_ = 400.0; }
-    // In before_kick_off the server zeroes every velocity, and the direction of a zero
-    // velocity is reported as trunc(norm(0 - face)): a face measurement without a see.
-    const double sb_speed = std::isfinite(sb.speed) ? std::max(sb.speed, 0.0) : speed_;
-    const double sb_speed_dir = std::isfinite(sb.speed_dir) ? sb.speed_dir : 0.0;
-    if (state_.play_mode == PlayMode::BeforeKickOff && sb_speed == 0.0) {
-      const double meas_face = normalize_deg(-untruncate(sb_speed_dir));
-      const double meas_var = sb_speed_dir == 0.0 ? 0.34 : 0.09;
-      const double w = face_var_ / (face_var_ + meas_var);
-      const double face_now = normalize_deg(body_ + neck_);
-      body_ = normalize_deg(face_now + w * normalize_deg(meas_face - face_now) - neck_);
-      face_var_ = face_var_ * meas_var / (face_var_ + meas_var);
-    }
-    const double face = body_ + neck_;
-
-    // Velocity from sense_body (speed and truncated direction relative to the head).
-    const Vec2 prev_vel = vel_;
-    speed_ = sb_speed;
-    speed_dir_ = sb_speed_dir;
-    vel_ = speed_ > 0 ? Vec2::polar(speed_, face + untruncate(speed_dir_)) : Vec2{};
-
-    if (moved) {
-      if (const Move* m = std::get_if<Move>(&last_sent.body)) {
-        pos_ = {m->x, m->y};
-        pos_var_ = 0.01;
-        have_pos_ = true;
-      }
-    } else if (have_pos_) {
-      const double decay = self_decay();
-      if (sb.collision_player || sb.collision_post || sb.collision_ball) {
-        // The reported velocity was multiplied by -0.1 after the move: the move itself is
-        // last velocity + our dash (docs/physics.md §3, §10), plus an unknown separation push.
-        const BodyCommand none;
-        const Vec2 v_post = predict_self_velocity(prev_vel, dashed ? last_sent.body : none, body_, state_.self.effort, type, sp);
-        pos_ += v_post / decay;
-        pos_var_ += 0.05;
-      } else {
-        pos_ += vel_ / decay;  // moved by the pre-decay velocity
-        const double sq = 0.01 / kSqrt3 / 2.0 / decay;
-        const double sd = speed_ * (0.5 / kSqrt3) * kDeg2Rad / decay;
-        pos_var_ += sq * sq + sd * sd + 1e-5;
-      }
-    }
-    apply_kick_off_placement();
-    if (pos_count_ < kNeverSeen) ++pos_count_;
-    if (body_count_ < kNeverSeen) ++body_count_;
+// Which of last cycle's commands the server executed: its counters grew.
+WorldModel::ExecutedCommands WorldModel::executed_commands(const protocol::SenseBodyMessage& sb, bool first) {
+  ExecutedCommands ran;
+  if (!first) {
+    ran.kicked = sb.kick_count > counts_.kick;
+    ran.dashed = sb.dash_count > counts_.dash;
+    ran.turned = sb.turn_count > counts_.turn;
+    ran.necked = sb.turn_neck_count > counts_.turn_neck;
+    ran.moved = sb.move_count > counts_.move;
   }
+  counts_ = CommandCounts{sb.kick_count, sb.dash_count, sb.turn_count, sb.turn_neck_count, sb.move_count, sb.tackle_count};
+  return ran;
+}
 
-  // Ball and players move one step.
+void WorldModel::update_self_angles(const protocol::SenseBodyMessage& sb, const CommandSet& last_sent,
+                                    const ExecutedCommands& ran, bool first) {
+  const ServerParams& sp = params_->server;
+  const PlayerType& type = params_->type(state_.self.type_id);
+  // Turn: the speed that divides the moment is last cycle's post-step speed.
+  if (ran.turned) {
+    if (const Turn* t = std::get_if<Turn>(&last_sent.body)) {
+      const double amount = turn_amount(t->moment, speed_, type, sp);
+      body_ = normalize_deg(body_ + amount);
+      const double noise = sp.player_rand * std::fabs(amount);
+      face_var_ += noise * noise / 3.0 + 0.01;
+    } else {
+      face_var_ += 100.0;  // a turn we do not know about
+    }
+  }
+  // Neck: dead-reckon exactly, keep it only while consistent with the truncated report.
+  double neck_pred = neck_;
+  if (ran.necked && last_sent.turn_neck) neck_pred = neck_after_turn(neck_, last_sent.turn_neck->moment, sp);
+  const double n = std::isfinite(sb.neck) ? std::clamp(sb.neck, sp.minneckang, sp.maxneckang) : neck_;
+  const double lo = n > 0 ? n : n < 0 ? n - 1.0 : -1.0;
+  const double hi = n > 0 ? n + 1.0 : n < 0 ? n : 1.0;
+  neck_ = (neck_pred >= lo - 0.01 && neck_pred <= hi + 0.01) ? neck_pred : untruncate(n);
+  if (sb.time == 0 && first) body_ = sign_ < 0 ? 180.0 : 0.0;  // every player faces global 0 at connection
+  if (first) { have_face_ = true; face_var_ = 400.0; }
+  // In before_kick_off the server zeroes every velocity, and the direction of a zero
+  // velocity is reported as trunc(norm(0 - face)): a face measurement without a see.
+  const double sb_speed = std::isfinite(sb.speed) ? std::max(sb.speed, 0.0) : speed_;
+  const double sb_speed_dir = std::isfinite(sb.speed_dir) ? sb.speed_dir : 0.0;
+  if (state_.play_mode == PlayMode::BeforeKickOff && sb_speed == 0.0) {
+    const double meas_face = normalize_deg(-untruncate(sb_speed_dir));
+    const double meas_var = sb_speed_dir == 0.0 ? 0.34 : 0.09;
+    const double w = face_var_ / (face_var_ + meas_var);
+    const double face_now = normalize_deg(body_ + neck_);
+    body_ = normalize_deg(face_now + w * normalize_deg(meas_face - face_now) - neck_);
+    face_var_ = face_var_ * meas_var / (face_var_ + meas_var);
+  }
+}
+
+// Velocity from sense_body (speed and truncated direction relative to the head), position from
+// our move or from last velocity.
+void WorldModel::update_self_motion(const protocol::SenseBodyMessage& sb, const CommandSet& last_sent,
+                                    const ExecutedCommands& ran) {
+  const ServerParams& sp = params_->server;
+  const PlayerType& type = params_->type(state_.self.type_id);
+  const double face = body_ + neck_;
+  const Vec2 prev_vel = vel_;
+  speed_ = std::isfinite(sb.speed) ? std::max(sb.speed, 0.0) : speed_;
+  speed_dir_ = std::isfinite(sb.speed_dir) ? sb.speed_dir : 0.0;
+  vel_ = speed_ > 0 ? Vec2::polar(speed_, face + untruncate(speed_dir_)) : Vec2{};
+
+  if (ran.moved) {
+    if (const Move* m = std::get_if<Move>(&last_sent.body)) {
+      pos_ = {m->x, m->y};
+      pos_var_ = 0.01;
+      have_pos_ = true;
+    }
+    return;
+  }
+  if (!have_pos_) return;
+  const double decay = self_decay();
+  if (sb.collision_player || sb.collision_post || sb.collision_ball) {
+    // The reported velocity was multiplied by -0.1 after the move: the move itself is
+    // last velocity + our dash (docs/physics.md §3, §10), plus an unknown separation push.
+    const BodyCommand none;
+    const Vec2 v_post = predict_self_velocity(prev_vel, ran.dashed ? last_sent.body : none, body_, state_.self.effort, type, sp);
+    pos_ += v_post / decay;
+    pos_var_ += 0.05;
+  } else {
+    pos_ += vel_ / decay;  // moved by the pre-decay velocity
+    const double sq = 0.01 / kSqrt3 / 2.0 / decay;
+    const double sd = speed_ * (0.5 / kSqrt3) * kDeg2Rad / decay;
+    pos_var_ += sq * sq + sd * sd + 1e-5;
+  }
+}
+
+void WorldModel::predict_ball_and_players(const protocol::SenseBodyMessage& sb, const CommandSet& last_sent, bool kicked) {
+  const ServerParams& sp = params_->server;
   predict_ball(sb, kicked, last_sent);
   if (holding_ball_ && (kicked || state_.play_mode == PlayMode::PlayOn)) holding_ball_ = false;
   if (holding_ball_) {
@@ -202,11 +223,15 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   if (ball_vel_count_ < kNeverSeen) ++ball_vel_count_;
   if (is_set_play_with_ball_at_rest(state_.play_mode) && ball_.initialized()) ball_.stop();
   players_.age(player_motion());
+}
 
+// Recovery is not sent. It only falls, by recover_dec per step at low stamina (docs/physics.md
+// §6); and the capacity drops by exactly the stamina recovered in the step, so
+// inc / stamina_inc_max measures it (capacity is printed with 6 digits: +-0.5 above 1e5).
+void WorldModel::update_stamina(const protocol::SenseBodyMessage& sb, bool first) {
+  const ServerParams& sp = params_->server;
+  const PlayerType& type = params_->type(state_.self.type_id);
   SelfInfo& s = state_.self;
-  // Recovery is not sent. It only falls, by recover_dec per step at low stamina (docs/physics.md
-  // §6); and the capacity drops by exactly the stamina recovered in the step, so
-  // inc / stamina_inc_max measures it (capacity is printed with 6 digits: +-0.5 above 1e5).
   if (!first && std::isfinite(sb.capacity) && std::isfinite(sb.stamina)) {
     if (sb.stamina <= sp.recover_dec_thr * sp.stamina_max) s.recovery = std::max(sp.recover_min, s.recovery - sp.recover_dec);
     const double inc = prev_capacity_ - sb.capacity;
@@ -223,6 +248,10 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   s.stamina = sb.stamina;
   s.effort = sb.effort;
   s.stamina_capacity = sb.capacity;
+}
+
+void WorldModel::copy_body_sensor(const protocol::SenseBodyMessage& sb) {
+  SelfInfo& s = state_.self;
   s.view_width = sb.view_width;
   s.view_quality = sb.view_quality;
   s.focus_dist = sb.focus_dist;
@@ -235,9 +264,6 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   s.collided_ball = sb.collision_ball;
   s.collided_player = sb.collision_player;
   s.collided_post = sb.collision_post;
-  have_sense_body_ = true;
-  last_sb_time_ = sb.time;
-  export_state();
 }
 
 // The referee's placement of players standing in the wrong half (docs/physics.md §12.1, §12.2),
@@ -264,8 +290,17 @@ void WorldModel::apply_kick_off_placement() {
 }
 
 void WorldModel::update_see(const protocol::SeeMessage& see) {
-  const ServerParams& sp = params_->server;
   last_see_time_ = see.time;
+  localize_from_see(see);
+  const double face = normalize_deg(body_ + neck_);
+  vel_ = speed_ > 0 ? Vec2::polar(speed_, face + untruncate(speed_dir_)) : Vec2{};
+  if (!have_pos_) return;
+  update_ball_from_see(see, face);
+  update_players_from_see(see, face);
+  export_state();
+}
+
+void WorldModel::localize_from_see(const protocol::SeeMessage& see) {
   SelfPrior prior;
   prior.has_pos = have_pos_;
   prior.pos = pos_;
@@ -273,68 +308,70 @@ void WorldModel::update_see(const protocol::SeeMessage& see) {
   prior.has_face = have_face_;
   prior.face = normalize_deg(body_ + neck_);
   prior.face_var = face_var_;
-  last_loc_ = localize_self(see, sign_, sp.quantize_step_l, prior);
-  if (last_loc_.ok) {
-    pos_ = last_loc_.pos;
-    pos_var_ = std::max(last_loc_.pos_var, 1e-6);
-    body_ = normalize_deg(last_loc_.face - neck_);
-    face_var_ = std::max(last_loc_.face_var, 1e-4);
-    have_pos_ = have_face_ = true;
-    pos_count_ = 0;
-    body_count_ = 0;
-    state_.valid = true;
-  }
-  const double face = normalize_deg(body_ + neck_);
-  vel_ = speed_ > 0 ? Vec2::polar(speed_, face + untruncate(speed_dir_)) : Vec2{};
-  if (!have_pos_) return;
+  last_loc_ = localize_self(see, sign_, params_->server.quantize_step_l, prior);
+  if (!last_loc_.ok) return;
+  pos_ = last_loc_.pos;
+  pos_var_ = std::max(last_loc_.pos_var, 1e-6);
+  body_ = normalize_deg(last_loc_.face - neck_);
+  face_var_ = std::max(last_loc_.face_var, 1e-4);
+  have_pos_ = have_face_ = true;
+  pos_count_ = 0;
+  body_count_ = 0;
+  state_.valid = true;
+}
 
-  auto make_polar = [&](double dist, double dir, bool has_change, double dchg, double dirchg, double& halfw) {
-    PolarSighting ps;
-    ps.observer = pos_;
-    ps.observer_vel = vel_;
-    ps.observer_pos_var = pos_var_;
-    ps.observer_face_var = face_var_;
-    ps.dir_global = normalize_deg(face + dir);
-    const DistanceInterval iv = seen_distance_interval(dist, sp.quantize_step);
-    ps.dist = iv.mid();
-    ps.dist_sigma = std::max(iv.half_width() / kSqrt3, 0.01);
-    ps.reported_dist = dist;
-    ps.has_change = has_change;
-    ps.dist_change = dchg;
-    ps.dir_change = dirchg;
-    halfw = iv.half_width();
-    return ps;
-  };
+PolarSighting WorldModel::polar_sighting(double face, double dist, double dir, bool has_change, double dist_change,
+                                         double dir_change, double& dist_halfwidth) const {
+  PolarSighting ps;
+  ps.observer = pos_;
+  ps.observer_vel = vel_;
+  ps.observer_pos_var = pos_var_;
+  ps.observer_face_var = face_var_;
+  ps.dir_global = normalize_deg(face + dir);
+  const DistanceInterval iv = seen_distance_interval(dist, params_->server.quantize_step);
+  ps.dist = iv.mid();
+  ps.dist_sigma = std::max(iv.half_width() / kSqrt3, 0.01);
+  ps.reported_dist = dist;
+  ps.has_change = has_change;
+  ps.dist_change = dist_change;
+  ps.dir_change = dir_change;
+  dist_halfwidth = iv.half_width();
+  return ps;
+}
 
-  // Ball.
+void WorldModel::update_ball_from_see(const protocol::SeeMessage& see, double face) {
+  const ServerParams& sp = params_->server;
   if (see.has_ball && std::isfinite(see.ball.dist) && std::isfinite(see.ball.dir)) {
     const protocol::SeenBall& b = see.ball;
     double hw = 0;
-    const PolarSighting ps = make_polar(b.dist, b.dir, b.has_change, b.dist_change, b.dir_change, hw);
+    const PolarSighting ps = polar_sighting(face, b.dist, b.dir, b.has_change, b.dist_change, b.dir_change, hw);
     ball_.update(ps, 9.0);  // tight gate: a kick we did not see restarts the filter
     ball_pos_count_ = 0;
     if (b.has_change) ball_vel_count_ = 0;
     else if (ball_.vel_var() < 0.01) ball_vel_count_ = std::min(ball_vel_count_, 1);
-  } else if (ball_.initialized()) {
-    // Not seen although the estimate lies in the view cone: the ball is outside it. Move the
-    // estimate just outside the nearest cone edge (or the close-view circle) and widen it.
-    const Vec2 rel = ball_.pos() - pos_;
-    const double half = 0.5 * visible_angle_deg(state_.self.view_width, sp.visible_angle);
-    const double d = rel.length();
-    const double off = normalize_deg(rel.dir_deg() - face);
-    if (d < sp.visible_distance) {
-      ball_.shift(rel.with_length(sp.visible_distance + 0.3 - d));
-      ball_.inflate(1.0, 0.25);
-      ball_pos_count_ = std::max(ball_pos_count_, 5);
-    } else if (std::fabs(off) < half - 1.0) {
-      const double edge = off >= 0 ? half + 3.0 : -(half + 3.0);
-      ball_.shift(Vec2::polar(d, face + edge) - rel);
-      ball_.inflate(4.0, 1.0);
-      ball_pos_count_ = std::max(ball_pos_count_, 10);
-    }
+    return;
   }
+  if (!ball_.initialized()) return;
+  // Not seen although the estimate lies in the view cone: the ball is outside it. Move the
+  // estimate just outside the nearest cone edge (or the close-view circle) and widen it.
+  const Vec2 rel = ball_.pos() - pos_;
+  const double half = 0.5 * visible_angle_deg(state_.self.view_width, sp.visible_angle);
+  const double d = rel.length();
+  const double off = normalize_deg(rel.dir_deg() - face);
+  if (d < sp.visible_distance) {
+    ball_.shift(rel.with_length(sp.visible_distance + 0.3 - d));
+    ball_.inflate(1.0, 0.25);
+    ball_pos_count_ = std::max(ball_pos_count_, 5);
+  } else if (std::fabs(off) < half - 1.0) {
+    const double edge = off >= 0 ? half + 3.0 : -(half + 3.0);
+    ball_.shift(Vec2::polar(d, face + edge) - rel);
+    ball_.inflate(4.0, 1.0);
+    ball_pos_count_ = std::max(ball_pos_count_, 10);
+  }
+}
 
-  // Players.
+void WorldModel::update_players_from_see(const protocol::SeeMessage& see, double face) {
+  const ServerParams& sp = params_->server;
   int n = 0;
   const int seen_players = std::min(see.player_count, static_cast<int>(see.players.size()));
   for (int i = 0; i < seen_players && n < static_cast<int>(sightings_.size()); ++i) {
@@ -350,7 +387,7 @@ void WorldModel::update_see(const protocol::SeeMessage& see) {
     }
     s.unum = p.unum;
     s.goalie = p.goalie;
-    s.polar = make_polar(p.dist, p.dir, p.has_change, p.dist_change, p.dir_change, s.dist_halfwidth);
+    s.polar = polar_sighting(face, p.dist, p.dir, p.has_change, p.dist_change, p.dir_change, s.dist_halfwidth);
     if (p.has_body) {
       s.has_body = true;
       s.body = normalize_deg(face + p.body);
@@ -361,10 +398,8 @@ void WorldModel::update_see(const protocol::SeeMessage& see) {
     s.tackling = p.tackling;
     s.kicking = p.kicking;
   }
-  const PlayerMotion motion = player_motion();
-  players_.observe(sightings_.data(), n, motion);
+  players_.observe(sightings_.data(), n, player_motion());
   players_.remove_ghosts(pos_, face, visible_angle_deg(state_.self.view_width, sp.visible_angle), sp.visible_distance);
-  export_state();
 }
 
 void WorldModel::consume_heard() {

@@ -39,6 +39,27 @@ class WorldModel {
   int last_see_time() const { return last_see_time_; }
 
  private:
+  /// Which of last cycle's commands the server executed (its sense_body counters grew).
+  struct ExecutedCommands {
+    bool kicked = false, dashed = false, turned = false, necked = false, moved = false;
+  };
+  /// The command counters of the last sense_body.
+  struct CommandCounts {
+    int kick = 0, dash = 0, turn = 0, turn_neck = 0, move = 0, tackle = 0;
+  };
+  ExecutedCommands executed_commands(const protocol::SenseBodyMessage& sb, bool first);
+  void update_self_angles(const protocol::SenseBodyMessage& sb, const CommandSet& last_sent,
+                          const ExecutedCommands& ran, bool first);
+  void update_self_motion(const protocol::SenseBodyMessage& sb, const CommandSet& last_sent,
+                          const ExecutedCommands& ran);
+  void predict_ball_and_players(const protocol::SenseBodyMessage& sb, const CommandSet& last_sent, bool kicked);
+  void update_stamina(const protocol::SenseBodyMessage& sb, bool first);
+  void copy_body_sensor(const protocol::SenseBodyMessage& sb);
+  void localize_from_see(const protocol::SeeMessage& see);
+  PolarSighting polar_sighting(double face, double dist, double dir, bool has_change, double dist_change,
+                               double dir_change, double& dist_halfwidth) const;
+  void update_ball_from_see(const protocol::SeeMessage& see, double face);
+  void update_players_from_see(const protocol::SeeMessage& see, double face);
   void predict_ball(const protocol::SenseBodyMessage& sb, bool kicked, const CommandSet& last_sent);
   void export_state();
   void apply_kick_off_placement();
@@ -67,7 +88,7 @@ class WorldModel {
   Vec2 vel_;
   int pos_count_ = kNeverSeen;
   int body_count_ = kNeverSeen;
-  int counts_[6] = {0, 0, 0, 0, 0, 0};  // kick, dash, turn, turn_neck, move, tackle
+  CommandCounts counts_;
   SelfEstimate last_loc_;
   int last_see_time_ = -1;
 
