@@ -11,3 +11,4 @@ target_link_libraries(fullback_wm_replay PUBLIC fullback_world fullback_protocol
 
 add_executable(fullback-wm-accuracy src/main.cpp)
 target_link_libraries(fullback-wm-accuracy PRIVATE fullback_wm_replay fullback_warnings)
+set_target_properties(fullback-wm-accuracy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
