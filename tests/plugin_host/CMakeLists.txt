@@ -33,7 +33,7 @@ fullback_host_fixture(fixture_null fullback-kick-null_descriptor lying_descripto
 fullback_host_fixture(fixture_misnamed fullback-kick-misnamed lying_descriptor.cpp FIX_NAME="other_name")
 fullback_host_fixture(fixture_view fullback-view-fixture_view fixture_view.cpp)
 fullback_host_fixture(fixture_throwing_create fullback-kick-throwing_create throwing_create.cpp)
-fullback_host_fixture(fixture_chain fullback-kick-chain strict_params.cpp)
+fullback_host_fixture(fixture_strict_params fullback-kick-strict_params strict_params.cpp)
 fullback_host_fixture(fixture_throwing_decide fullback-kick-throwing_decide throwing_decide.cpp)
 fullback_host_fixture(fixture_slow fullback-move-slow slow_decide.cpp)
 fullback_host_fixture(fixture_undefined fullback-move-undefined_symbol undefined_symbol.cpp)
@@ -55,6 +55,7 @@ add_dependencies(plugin_host_test ${fixture_targets}
   fullback-move-starter_positioning fullback-kick-starter_kick fullback-view-starter_view fullback-predictor-linear
   fullback-move-formation fullback-kick-chain fullback-view-tactical)
 gtest_discover_tests(plugin_host_test)
+
 
 # The team launcher, with a fake player that records its arguments.
 add_test(NAME fullback_team_launcher

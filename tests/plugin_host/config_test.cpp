@@ -42,7 +42,7 @@ std::string config_error(const std::filesystem::path& file) {
 
 TEST(TeamConfig, ReadsTeamServerRolesAndResolvesPaths) {
   test::TempDir dir;
-  dir.write("roles/field.toml", "[kick]\nplugin = \"chain\"\nworld = \"fullstate\"\n[kick.params]\npower = 80\n");
+  dir.write("roles/field.toml", "[kick]\nplugin = \"strict_params\"\nworld = \"fullstate\"\n[kick.params]\npower = 80\n");
   const auto file = dir.write("teams/t.toml", team_with(R"(
 [server]
 host = "10.0.0.5"
@@ -69,7 +69,7 @@ field = "../roles/field.toml"
   EXPECT_EQ(cfg.start_order().front(), 1);
   const RoleConfig& field = cfg.role_of(5);
   ASSERT_TRUE(field.kick);
-  EXPECT_EQ(field.kick->plugin, "chain");
+  EXPECT_EQ(field.kick->plugin, "strict_params");
   EXPECT_EQ(field.kick->world, WorldSource::Fullstate);
   EXPECT_EQ(field.kick->world_pos.str(), (dir.path() / "roles/field.toml").lexically_normal().string() + ":3:9");
   EXPECT_EQ(field.kick->params.get<double>("power"), 80.0);
@@ -100,7 +100,7 @@ TEST(TeamConfig, UnknownKeyInTeamFile) {
 
 TEST(TeamConfig, UnknownKeyInRoleSlot) {
   test::TempDir dir;
-  dir.write("field.toml", "[kick]\nplugin = \"chain\"\nwrld = \"noisy\"\n");
+  dir.write("field.toml", "[kick]\nplugin = \"strict_params\"\nwrld = \"noisy\"\n");
   const auto file = dir.write("t.toml", team_with("[roles]\nkeeper = { goalie = true }\nfield = \"field.toml\"\n"));
   EXPECT_EQ(config_error(file), (dir.path() / "field.toml").string() +
                                     ":3:1: unknown key 'wrld' in [kick] of role 'field' (known: budget_share, params, plugin, world)");
@@ -164,14 +164,14 @@ TEST(TeamConfig, MissingPluginNamesTheConfigLine) {
 
 TEST(TeamConfig, BadPluginParamsInRoleFileNameTheirLine) {
   test::TempDir dir;
-  const auto role_file = dir.write("back.toml", "[kick]\nplugin = \"chain\"\n[kick.params]\ndepth = 2\n  powr = 80\n");
+  const auto role_file = dir.write("back.toml", "[kick]\nplugin = \"strict_params\"\n[kick.params]\ndepth = 2\n  powr = 80\n");
   PluginRegistry reg({.search_dirs = {FIXTURE_DIR}, .unload = false, .add_default_dirs = false});
   try {
     PluginDecisionMaker dm(reg, load_role_file(role_file, "back"), 2, nullptr);
     FAIL();
   } catch (const PluginLoadError& e) {
     EXPECT_EQ(e.stage(), LoadStage::BadParams);
-    EXPECT_EQ(std::string(e.what()), role_file.string() + ":5:3: unknown key 'powr' for kick plugin 'chain' (known: power, depth)");
+    EXPECT_EQ(std::string(e.what()), role_file.string() + ":5:3: unknown key 'powr' for kick plugin 'strict_params' (known: power, depth)");
   }
 }
 

@@ -31,7 +31,7 @@ TEST(PluginDecisionMaker, KickableRunsKickSlotElseMoveSlotAndViewEveryCycle) {
   Fixture f;
   PluginRegistry reg = registry();
   PluginDecisionMaker dm(reg, f.role("[move]\nplugin = \"slow\"\n[move.params]\nsleep_ms = 0\n"
-                                     "[kick]\nplugin = \"chain\"\n[kick.params]\npower = 33\n"
+                                     "[kick]\nplugin = \"strict_params\"\n[kick.params]\npower = 33\n"
                                      "[view]\nplugin = \"starter_view\"\n"),
                          7, nullptr);
   const auto kickable = Scenario{}.self(7, {0, 0}).ball({0.5, 0});
@@ -95,7 +95,7 @@ TEST(PluginDecisionMaker, FullstateRequestedWithoutFullstateIsReportedAtFirstCyc
   Fixture f;
   PluginRegistry reg = registry();
   std::ostringstream log;
-  PluginDecisionMaker dm(reg, f.role("[kick]\nplugin = \"chain\"\nworld = \"fullstate\"\n"), 9, &log);
+  PluginDecisionMaker dm(reg, f.role("[kick]\nplugin = \"strict_params\"\nworld = \"fullstate\"\n"), 9, &log);
   const auto s = Scenario{}.self(9, {0, 0}).ball({0.5, 0});
   CommandSet out;
   dm.decide({s.state(), nullptr, 50.0}, out);

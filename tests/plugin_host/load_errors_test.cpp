@@ -126,34 +126,34 @@ TEST(LoadErrors, FactoryThrows) {
 TEST(LoadErrors, ParamOutOfRange) {
   auto reg = fixtures();
   testkit::TestContext ctx;
-  auto lib = reg.load(PluginKind::Kick, "chain");
+  auto lib = reg.load(PluginKind::Kick, "strict_params");
   const auto p = Params::from_toml("depth = 3\npower = 150\n", "config/roles/back.toml");
   const auto msg = load_error([&] { reg.create<KickBehaviour>(lib, ctx, p); }, LoadStage::BadParams);
-  EXPECT_EQ(msg, "config/roles/back.toml:2:9: key 'power' for kick plugin 'chain' = 150 is out of range [0, 100]");
+  EXPECT_EQ(msg, "config/roles/back.toml:2:9: key 'power' for kick plugin 'strict_params' = 150 is out of range [0, 100]");
 }
 
 TEST(LoadErrors, ParamWrongType) {
   auto reg = fixtures();
   testkit::TestContext ctx;
-  auto lib = reg.load(PluginKind::Kick, "chain");
+  auto lib = reg.load(PluginKind::Kick, "strict_params");
   const auto p = Params::from_toml("depth = 2.5\n", "back.toml");
   const auto msg = load_error([&] { reg.create<KickBehaviour>(lib, ctx, p); }, LoadStage::BadParams);
-  EXPECT_EQ(msg, "back.toml:1:9: key 'depth' for kick plugin 'chain' must be an integer (got float)");
+  EXPECT_EQ(msg, "back.toml:1:9: key 'depth' for kick plugin 'strict_params' must be an integer (got float)");
 }
 
 TEST(LoadErrors, UnknownParamListsKnownOnes) {
   auto reg = fixtures();
   testkit::TestContext ctx;
-  auto lib = reg.load(PluginKind::Kick, "chain");
+  auto lib = reg.load(PluginKind::Kick, "strict_params");
   const auto p = Params::from_toml("depth = 2\n\n\n\n\n\n\n\n\n\n\n\n\n  powr = 80\n", "config/roles/back.toml");
   const auto msg = load_error([&] { reg.create<KickBehaviour>(lib, ctx, p); }, LoadStage::BadParams);
-  EXPECT_EQ(msg, "config/roles/back.toml:14:3: unknown key 'powr' for kick plugin 'chain' (known: power, depth)");
+  EXPECT_EQ(msg, "config/roles/back.toml:14:3: unknown key 'powr' for kick plugin 'strict_params' (known: power, depth)");
 }
 
 TEST(LoadErrors, LibraryIsOpenedOncePerRegistry) {
   auto reg = fixtures();
-  auto a = reg.load(PluginKind::Kick, "chain");
-  auto b = reg.load_file(FIXTURE_DIR "/../fixtures/fullback-kick-chain.so");
+  auto a = reg.load(PluginKind::Kick, "strict_params");
+  auto b = reg.load_file(FIXTURE_DIR "/../fixtures/fullback-kick-strict_params.so");
   EXPECT_EQ(a.get(), b.get());
   EXPECT_EQ(a->info().params.size(), 2u);
   EXPECT_EQ(a->info().params[0].name, "power");

@@ -14,7 +14,7 @@ using namespace fullback::host;
 
 std::string team_file(const std::string& field_role) {
   std::string t = "[plugins]\npaths = [\"" FIXTURE_DIR "\", \"" FULLBACK_PLUGIN_DIR "\"]\n[roles]\n"
-                  "keeper = { goalie = true, kick = { plugin = \"chain\", params = { power = 11 } } }\n"
+                  "keeper = { goalie = true, kick = { plugin = \"strict_params\", params = { power = 11 } } }\n"
                   "field = " + field_role + "\n[players]\n1 = \"keeper\"\n";
   for (int u = 2; u <= 11; ++u) t += std::to_string(u) + " = \"field\"\n";
   return t;
@@ -22,7 +22,7 @@ std::string team_file(const std::string& field_role) {
 
 TEST(TeamDecisionMaker, PicksTheRoleOfTheAssignedNumberAtTheFirstCycle) {
   test::TempDir dir;
-  const auto file = dir.write("team.toml", team_file("{ kick = { plugin = \"chain\", params = { power = 66 } } }"));
+  const auto file = dir.write("team.toml", team_file("{ kick = { plugin = \"strict_params\", params = { power = 66 } } }"));
   TeamDecisionMaker dm(file, nullptr);
   EXPECT_EQ(dm.active(), nullptr);
   const auto s = testkit::Scenario{}.self(5, {0, 0}).ball({0.5, 0});
@@ -42,13 +42,13 @@ TEST(TeamDecisionMaker, PicksTheRoleOfTheAssignedNumberAtTheFirstCycle) {
 
 TEST(TeamDecisionMaker, ABrokenRoleFailsAtStartNotInTheGame) {
   test::TempDir dir;
-  const auto file = dir.write("team.toml", team_file("{ kick = { plugin = \"chain\", params = { power = 666 } } }"));
+  const auto file = dir.write("team.toml", team_file("{ kick = { plugin = \"strict_params\", params = { power = 666 } } }"));
   try {
     TeamDecisionMaker dm(file, nullptr);
     FAIL();
   } catch (const PluginLoadError& e) {
     EXPECT_EQ(e.stage(), LoadStage::BadParams);
-    EXPECT_NE(std::string(e.what()).find("team.toml:5:57: key 'power' for kick plugin 'chain' = 666 is out of range [0, 100]"),
+    EXPECT_NE(std::string(e.what()).find("team.toml:5:65: key 'power' for kick plugin 'strict_params' = 666 is out of range [0, 100]"),
               std::string::npos)
         << e.what();
   }
