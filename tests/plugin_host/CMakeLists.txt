@@ -56,6 +56,19 @@ add_dependencies(plugin_host_test ${fixture_targets}
   fullback-move-formation fullback-kick-chain fullback-view-tactical)
 gtest_discover_tests(plugin_host_test)
 
+# The production path (player session + plugin decision maker + the default team's plugins)
+# allocates nothing once warm: its own binary for the counting operator new (not under sanitizers).
+if(FULLBACK_AGENT_HAS_SESSION AND NOT FULLBACK_SANITIZE)
+  add_executable(production_alloc_test production_alloc_test.cpp)
+  target_link_libraries(production_alloc_test PRIVATE fullback_agent fullback_plugin_host fullback_test_counting_new
+                        fullback_warnings GTest::gtest_main)
+  target_compile_definitions(production_alloc_test PRIVATE
+    FULLBACK_AGENT_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/agent"
+    FULLBACK_PLUGIN_DIR="${FULLBACK_PLUGIN_OUTPUT_DIR}"
+    FULLBACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(production_alloc_test fullback-move-formation fullback-kick-chain fullback-view-tactical)
+  gtest_discover_tests(production_alloc_test DISCOVERY_TIMEOUT 30)
+endif()
 
 # The team launcher, with a fake player that records its arguments.
 add_test(NAME fullback_team_launcher
