@@ -3,3 +3,6 @@ target_link_libraries(sim_server_bench PRIVATE fullback_sim_server fullback_warn
 
 add_executable(sim_server_sensors_bench sensors_bench.cpp)
 target_link_libraries(sim_server_sensors_bench PRIVATE fullback_sim_server fullback_warnings benchmark::benchmark)
+
+add_executable(sim_server_realtime_bench realtime_cycle_bench.cpp)
+target_link_libraries(sim_server_realtime_bench PRIVATE fullback_sim_server fullback_warnings benchmark::benchmark Threads::Threads)

@@ -382,13 +382,17 @@ TEST(ServerLoopback, NormalModeTimingByeAndReconnect) {
   UdpTestClient c(port);
   c.send("(init ProtoL (version 19))");
   ASSERT_TRUE(c.recv_until("(ok synch_see)", 2000));
-  // Real-time cycles of 100 ms: sense_body each cycle, the see right after it.
-  const auto t0 = std::chrono::steady_clock::now();
+  // Real-time cycles: the server steps by itself (no think / done), a sense_body each cycle and
+  // with the normal view a see right after every second one. (The cycle length is measured in
+  // bench/sim_server, not asserted here.)
+  constexpr int kCycles = 8;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   int sense = 0, see = 0;
   std::string last;
-  while (std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(1000)) {
+  while (sense < kCycles && std::chrono::steady_clock::now() < give_up) {
     auto m = c.recv(200);
     if (!m) continue;
+    EXPECT_NE(m->rfind("(think)", 0), 0u) << "no think in normal mode";
     if (m->rfind("(sense_body", 0) == 0) ++sense;
     if (m->rfind("(see ", 0) == 0) {
       ++see;
@@ -396,8 +400,7 @@ TEST(ServerLoopback, NormalModeTimingByeAndReconnect) {
     }
     last = *m;
   }
-  EXPECT_GE(sense, 5);   // ~10 at 100 ms; loose bounds for loaded CI machines and sanitizers
-  EXPECT_LE(sense, 13);
+  EXPECT_EQ(sense, kCycles) << "the real-time server stopped stepping";
   EXPECT_GE(see, sense / 2 - 1);
   // Garbage on the shared and the dedicated port neither crashes the server nor stops it.
   {
