@@ -35,11 +35,13 @@ const ChainAction* ChainSearch::first_action() const {
   return &pool_[static_cast<std::size_t>(i)].action;
 }
 
+double ChainSearch::steady_clock_ms(void*) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 void ChainSearch::run(const Scene& sc, const PredictState& root) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
-                                    std::chrono::duration<double, std::milli>(cfg_.time_budget_ms));
+  const double start = clock_(clock_context_);
+  const double deadline = start + cfg_.time_budget_ms;
   stats_ = SearchStats{};
   heap_.clear();
   const auto by_value = [this](int a, int b) {
@@ -65,7 +67,7 @@ void ChainSearch::run(const Scene& sc, const PredictState& root) {
     heap_.pop_back();
     const ChainNode& pn = pool_[static_cast<std::size_t>(parent)];
     if (pn.depth >= cfg_.max_depth || pn.action.final) continue;
-    if (Clock::now() >= deadline) {
+    if (clock_(clock_context_) >= deadline) {
       stats_.time_limit_hit = true;
       break;
     }
@@ -79,7 +81,7 @@ void ChainSearch::run(const Scene& sc, const PredictState& root) {
         stop = true;
         break;
       }
-      if ((k & 7) == 7 && Clock::now() >= deadline) {
+      if ((k & 7) == 7 && clock_(clock_context_) >= deadline) {
         stats_.time_limit_hit = true;
         stop = true;
         break;
@@ -105,7 +107,7 @@ void ChainSearch::run(const Scene& sc, const PredictState& root) {
       }
     }
   }
-  stats_.elapsed_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  stats_.elapsed_ms = clock_(clock_context_) - start;
 }
 
 }  // namespace fullback::kick_chain

@@ -36,8 +36,11 @@ TEST(ChainSearch, NodeBudgetIsRespected) {
 }
 
 TEST(ChainSearch, TimeBudgetStopsTheSearch) {
-  // A budget far below what 20000 nodes take: the clock, not the count, ends the search.
+  // A budget far below what 20000 nodes take (a clock that advances 0.01 ms at every reading):
+  // the clock, not the count, ends the search.
   ChainPlanner planner(chain_test::config("max_nodes = 20000\ntime_budget_ms = 0.05\nmax_depth = 6"));
+  double now_ms = 0;
+  planner.search().set_clock([](void* t) { return *static_cast<double*>(t) += 0.01; }, &now_ms);
   ASSERT_TRUE(planner.plan(busy_scene().view()));
   const SearchStats& st = planner.search().stats();
   EXPECT_TRUE(st.time_limit_hit);

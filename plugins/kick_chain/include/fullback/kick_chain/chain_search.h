@@ -38,6 +38,14 @@ class ChainSearch {
   /// Searches from root. Allocates nothing.
   void run(const Scene& sc, const PredictState& root);
 
+  /// The clock the time budget is read from, in ms on any fixed origin: `now_ms(context)`.
+  /// The steady clock unless a test sets another.
+  using ClockFn = double (*)(void* context);
+  void set_clock(ClockFn now_ms, void* context) {
+    clock_ = now_ms;
+    clock_context_ = context;
+  }
+
   int best() const { return best_; }
   double best_value() const { return pool_[static_cast<std::size_t>(best_)].value; }
   double root_value() const { return pool_[0].value; }
@@ -58,6 +66,10 @@ class ChainSearch {
   int used_ = 0;
   int best_ = 0;
   SearchStats stats_;
+  ClockFn clock_ = &steady_clock_ms;
+  void* clock_context_ = nullptr;
+
+  static double steady_clock_ms(void*);
 };
 
 /// Scene building plus search: what the plugin runs once per kickable cycle.
@@ -73,6 +85,7 @@ class ChainPlanner {
     return true;
   }
   const ChainSearch& search() const { return search_; }
+  ChainSearch& search() { return search_; }
   const Scene& scene() const { return scene_; }
   const PredictState& root() const { return root_; }
 
