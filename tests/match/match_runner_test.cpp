@@ -66,8 +66,9 @@ TEST(RunSeries, PlaysMatchesInParallelAndMapsSides) {
   std::filesystem::remove_all(out);
   RunnerConfig cfg;
   cfg.server = FAKE_SERVER;
-  cfg.left_cmd = "sleep 60";   // teams that never finish: the runner must stop them
-  cfg.right_cmd = "sleep 60";
+  // Teams that never finish: the runner must stop them (each says so in its log when it is).
+  cfg.left_cmd = "trap 'echo stopped; exit 0' TERM; sleep 60 & wait";
+  cfg.right_cmd = cfg.left_cmd;
   cfg.team_exit_grace_seconds = 0.2;
   cfg.matches = 4;
   cfg.jobs = 2;
@@ -90,7 +91,11 @@ TEST(RunSeries, PlaysMatchesInParallelAndMapsSides) {
     // The fake server always reports left 2 - right 1; odd matches put us on the right.
     EXPECT_EQ(r.goals_for, r.index % 2 == 0 ? 2 : 1) << r.index;
     EXPECT_EQ(r.goals_against, r.index % 2 == 0 ? 1 : 2) << r.index;
-    EXPECT_LT(r.wall_seconds, 15.0);
+    for (const char* log : {"team_l.log", "team_r.log"}) {
+      std::ifstream in(out / ("match_" + std::to_string(r.index)) / log);
+      std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      EXPECT_NE(text.find("stopped"), std::string::npos) << "match " << r.index << ": " << log << " was not stopped";
+    }
     // No game log was written: shots are unknown, not zero.
     EXPECT_EQ(r.shots_for, -1);
     EXPECT_EQ(r.shots_against, -1);
