@@ -192,6 +192,98 @@ void write_fullstate(TextBuffer& out, const MatchState& st, const GameParams& gp
   out.put(')');
 }
 
+namespace {
+
+void put_seen_landmarks(TextBuffer& out, const Observer& o, const ServerParams& sp, std::mt19937& rng) {
+  const PlayerType& t = *o.type;
+  for (const Landmark& lm : landmarks()) {
+    const Vec2 rel = lm.pos - o.pos;
+    const double d = rel.length();
+    const double dir = norm_rad(dir_rad(rel) - o.head);
+    if (std::fabs(dir) < o.half_angle && d < t.flag_max_observation_length) {
+      const double r = noisy_dist(o, d, lm.pos, sp.quantize_step_l, t.land_dist_noise_rate,
+                                  t.land_focus_dist_noise_rate, rng);
+      out.put(" (").put(lm.name).put(' ').put_num(r).put(' ').put_int(rint_deg(dir));
+      if (!draw(rng, hide_probability(r, t.flag_chg_far_length, t.flag_chg_too_far_length)))
+        put_changes(out, o, lm.pos, Vec2{}, d, r);
+      out.put(')');
+    } else if (d <= sp.visible_distance) {
+      const double r = noisy_dist(o, d, lm.pos, sp.quantize_step_l, t.land_dist_noise_rate,
+                                  t.land_focus_dist_noise_rate, rng);
+      out.put(lm.goal ? " ((G) " : " ((F) ").put_num(r).put(' ').put_int(rint_deg(dir)).put(')');
+    }
+  }
+}
+
+void put_seen_ball(TextBuffer& out, const Observer& o, const MatchState& st, const ServerParams& sp, std::mt19937& rng) {
+  const PlayerType& t = *o.type;
+  const Vec2 rel = st.ball.pos - o.pos;
+  const double d = rel.length();
+  const double dir = norm_rad(dir_rad(rel) - o.head);
+  if (std::fabs(dir) < o.half_angle && d < t.ball_max_observation_length) {
+    const double r = noisy_dist(o, d, st.ball.pos, sp.quantize_step, t.dist_noise_rate, t.focus_dist_noise_rate, rng);
+    out.put(" ((b) ").put_num(r).put(' ').put_int(rint_deg(dir));
+    if (!draw(rng, hide_probability(r, t.ball_vel_far_length, t.ball_vel_too_far_length)))
+      put_changes(out, o, st.ball.pos, st.ball.vel, d, r);
+    out.put(')');
+  } else if (d <= sp.visible_distance) {
+    const double r = noisy_dist(o, d, st.ball.pos, sp.quantize_step, t.dist_noise_rate, t.focus_dist_noise_rate, rng);
+    out.put(" ((B) ").put_num(r).put(' ').put_int(rint_deg(dir)).put(')');
+  }
+}
+
+// What follows the distance and direction of a player in the view cone: changes, body and
+// head when the number is shown, then the arm and the t / k flag when the team is.
+void put_seen_player_details(TextBuffer& out, const Observer& o, const Player& p, const ServerParams& sp, double d,
+                             double r, bool team_hidden, bool unum_hidden, std::mt19937& rng) {
+  const PlayerType& t = *o.type;
+  if (!unum_hidden) {
+    put_changes(out, o, p.pos, p.vel, d, r);
+    out.put(' ').put_int(rint_deg(norm_rad(rad(p.body) - o.head)));
+    out.put(' ').put_int(rint_deg(norm_rad(rad(p.body) + rad(p.neck) - o.head)));
+  }
+  if (team_hidden) return;
+  if (p.arm_pointing(sp.point_to_duration)) {
+    const double to_target = dir_rad(p.arm_target - p.pos);
+    const double sigma = std::pow(d / t.team_too_far_length, 4.0) * (M_PI - rad(1.25)) + rad(1.25);
+    const double noisy = std::normal_distribution<double>(to_target - o.head, sigma)(rng);
+    out.put(' ').put_int(rint_deg(norm_rad(noisy)));
+  }
+  if (p.tackling()) out.put(" t");
+  else if (p.kick_cycles > 0) out.put(" k");
+}
+
+void put_seen_player(TextBuffer& out, const Observer& o, const Player& p, const ServerParams& sp,
+                     const TeamNames& names, std::mt19937& rng) {
+  const PlayerType& t = *o.type;
+  const Vec2 rel = p.pos - o.pos;
+  const double d = rel.length();
+  const double dir = norm_rad(dir_rad(rel) - o.head);
+  if (std::fabs(dir) < o.half_angle && d < t.player_max_observation_length) {
+    const double r = noisy_dist(o, d, p.pos, sp.quantize_step, t.dist_noise_rate, t.focus_dist_noise_rate, rng);
+    const bool team_hidden = draw(rng, hide_probability(r, t.team_far_length, t.team_too_far_length));
+    const bool unum_hidden = team_hidden || draw(rng, hide_probability(r, t.unum_far_length, t.unum_too_far_length));
+    if (team_hidden) {
+      out.put(" ((p) ");
+    } else {
+      out.put(" ((p \"").put(names.of(p.side)).put('"');
+      if (!unum_hidden) {
+        out.put(' ').put_int(p.unum);
+        if (p.goalie) out.put(" goalie");
+      }
+      out.put(") ");
+    }
+    out.put_num(r).put(' ').put_int(rint_deg(dir));
+    put_seen_player_details(out, o, p, sp, d, r, team_hidden, unum_hidden, rng);
+    out.put(')');
+  } else if (d <= sp.visible_distance) {
+    const double r = noisy_dist(o, d, p.pos, sp.quantize_step, t.dist_noise_rate, t.focus_dist_noise_rate, rng);
+    out.put(" ((P) ").put_num(r).put(' ').put_int(rint_deg(dir)).put(')');
+  }
+}
+
+}  // namespace
+
 void write_see(TextBuffer& out, const MatchState& st, const GameParams& gp, int self_index,
                const SensorExtras& extras, const TeamNames& names, std::mt19937& rng) {
   const Player& self = st.players[self_index];
@@ -205,86 +297,13 @@ void write_see(TextBuffer& out, const MatchState& st, const GameParams& gp, int 
   o.gaussian = extras.gaussian_see;
   o.use_focus = extras.version >= 18;
   o.focus = o.use_focus ? self.pos + Vec2::polar(self.focus_dist, deg(o.head) + self.focus_dir) : self.pos;
-  const PlayerType& t = *o.type;
-  const double vd = sp.visible_distance;
 
   out.put("(see ").put_int(st.time);
-  // Landmarks.
-  for (const Landmark& lm : landmarks()) {
-    const Vec2 rel = lm.pos - o.pos;
-    const double d = rel.length();
-    const double dir = norm_rad(dir_rad(rel) - o.head);
-    if (std::fabs(dir) < o.half_angle && d < t.flag_max_observation_length) {
-      const double r = noisy_dist(o, d, lm.pos, sp.quantize_step_l, t.land_dist_noise_rate,
-                                  t.land_focus_dist_noise_rate, rng);
-      out.put(" (").put(lm.name).put(' ').put_num(r).put(' ').put_int(rint_deg(dir));
-      if (!draw(rng, hide_probability(r, t.flag_chg_far_length, t.flag_chg_too_far_length)))
-        put_changes(out, o, lm.pos, Vec2{}, d, r);
-      out.put(')');
-    } else if (d <= vd) {
-      const double r = noisy_dist(o, d, lm.pos, sp.quantize_step_l, t.land_dist_noise_rate,
-                                  t.land_focus_dist_noise_rate, rng);
-      out.put(lm.goal ? " ((G) " : " ((F) ").put_num(r).put(' ').put_int(rint_deg(dir)).put(')');
-    }
-  }
-  // Ball.
-  {
-    const Vec2 rel = st.ball.pos - o.pos;
-    const double d = rel.length();
-    const double dir = norm_rad(dir_rad(rel) - o.head);
-    if (std::fabs(dir) < o.half_angle && d < t.ball_max_observation_length) {
-      const double r = noisy_dist(o, d, st.ball.pos, sp.quantize_step, t.dist_noise_rate, t.focus_dist_noise_rate, rng);
-      out.put(" ((b) ").put_num(r).put(' ').put_int(rint_deg(dir));
-      if (!draw(rng, hide_probability(r, t.ball_vel_far_length, t.ball_vel_too_far_length)))
-        put_changes(out, o, st.ball.pos, st.ball.vel, d, r);
-      out.put(')');
-    } else if (d <= vd) {
-      const double r = noisy_dist(o, d, st.ball.pos, sp.quantize_step, t.dist_noise_rate, t.focus_dist_noise_rate, rng);
-      out.put(" ((B) ").put_num(r).put(' ').put_int(rint_deg(dir)).put(')');
-    }
-  }
-  // Players, left 1..11 then right 1..11.
-  for (int i = 0; i < kPlayerSlots; ++i) {
+  put_seen_landmarks(out, o, sp, rng);
+  put_seen_ball(out, o, st, sp, rng);
+  for (int i = 0; i < kPlayerSlots; ++i) {  // left 1..11, then right 1..11
     const Player& p = st.players[i];
-    if (i == self_index || !p.enabled) continue;
-    const Vec2 rel = p.pos - o.pos;
-    const double d = rel.length();
-    const double dir = norm_rad(dir_rad(rel) - o.head);
-    if (std::fabs(dir) < o.half_angle && d < t.player_max_observation_length) {
-      const double r = noisy_dist(o, d, p.pos, sp.quantize_step, t.dist_noise_rate, t.focus_dist_noise_rate, rng);
-      const bool team_hidden = draw(rng, hide_probability(r, t.team_far_length, t.team_too_far_length));
-      const bool unum_hidden = team_hidden || draw(rng, hide_probability(r, t.unum_far_length, t.unum_too_far_length));
-      if (team_hidden) {
-        out.put(" ((p) ");
-      } else {
-        out.put(" ((p \"").put(names.of(p.side)).put('"');
-        if (!unum_hidden) {
-          out.put(' ').put_int(p.unum);
-          if (p.goalie) out.put(" goalie");
-        }
-        out.put(") ");
-      }
-      out.put_num(r).put(' ').put_int(rint_deg(dir));
-      if (!unum_hidden) {
-        put_changes(out, o, p.pos, p.vel, d, r);
-        out.put(' ').put_int(rint_deg(norm_rad(rad(p.body) - o.head)));
-        out.put(' ').put_int(rint_deg(norm_rad(rad(p.body) + rad(p.neck) - o.head)));
-      }
-      if (!team_hidden) {
-        if (p.arm_pointing(sp.point_to_duration)) {
-          const double to_target = dir_rad(p.arm_target - p.pos);
-          const double sigma = std::pow(d / t.team_too_far_length, 4.0) * (M_PI - rad(1.25)) + rad(1.25);
-          const double noisy = std::normal_distribution<double>(to_target - o.head, sigma)(rng);
-          out.put(' ').put_int(rint_deg(norm_rad(noisy)));
-        }
-        if (p.tackling()) out.put(" t");
-        else if (p.kick_cycles > 0) out.put(" k");
-      }
-      out.put(')');
-    } else if (d <= vd) {
-      const double r = noisy_dist(o, d, p.pos, sp.quantize_step, t.dist_noise_rate, t.focus_dist_noise_rate, rng);
-      out.put(" ((P) ").put_num(r).put(' ').put_int(rint_deg(dir)).put(')');
-    }
+    if (i != self_index && p.enabled) put_seen_player(out, o, p, sp, names, rng);
   }
   put_lines(out, o, sp.quantize_step_l);
   out.put(')');
