@@ -6,39 +6,41 @@
 
 namespace fullback::world {
 
-int compare_world_states(const WorldState& wm, const WorldState& truth, bool seen,
-                         std::array<AccuracyRow, 2 + kMaxPlayers + 1>& out) {
-  int n = 0;
-  const Vec2 self_true = truth.self.pos;
-  {
-    AccuracyRow& r = out[static_cast<std::size_t>(n++)];
-    r = AccuracyRow{};
-    r.time = truth.time;
-    r.kind = AccuracyRow::Kind::Self;
-    r.side = truth.self.side;
-    r.unum = truth.self.unum;
-    r.seen = seen;
-    r.pos_count = wm.self.pos_count;
-    r.vel_count = wm.self.vel_count;
-    r.pos_err = wm.self.pos.dist(truth.self.pos);
-    r.vel_err = wm.self.vel.dist(truth.self.vel);
-    r.body_err = angle_diff_deg(wm.self.body, truth.self.body);
+namespace {
+
+AccuracyRow self_row(const WorldState& wm, const WorldState& truth, bool seen) {
+  AccuracyRow r{};
+  r.time = truth.time;
+  r.kind = AccuracyRow::Kind::Self;
+  r.side = truth.self.side;
+  r.unum = truth.self.unum;
+  r.seen = seen;
+  r.pos_count = wm.self.pos_count;
+  r.vel_count = wm.self.vel_count;
+  r.pos_err = wm.self.pos.dist(truth.self.pos);
+  r.vel_err = wm.self.vel.dist(truth.self.vel);
+  r.body_err = angle_diff_deg(wm.self.body, truth.self.body);
+  return r;
+}
+
+AccuracyRow ball_row(const WorldState& wm, const WorldState& truth, bool seen) {
+  AccuracyRow r{};
+  r.time = truth.time;
+  r.kind = AccuracyRow::Kind::Ball;
+  r.seen = seen;
+  r.true_dist = truth.ball.pos.dist(truth.self.pos);
+  r.pos_count = wm.ball.pos_count;
+  r.vel_count = wm.ball.vel_count;
+  if (wm.ball.pos_valid()) {
+    r.pos_err = wm.ball.pos.dist(truth.ball.pos);
+    r.vel_err = wm.ball.vel.dist(truth.ball.vel);
   }
-  {
-    AccuracyRow& r = out[static_cast<std::size_t>(n++)];
-    r = AccuracyRow{};
-    r.time = truth.time;
-    r.kind = AccuracyRow::Kind::Ball;
-    r.seen = seen;
-    r.true_dist = truth.ball.pos.dist(self_true);
-    r.pos_count = wm.ball.pos_count;
-    r.vel_count = wm.ball.vel_count;
-    if (wm.ball.pos_valid()) {
-      r.pos_err = wm.ball.pos.dist(truth.ball.pos);
-      r.vel_err = wm.ball.vel.dist(truth.ball.vel);
-    }
-  }
-  // Identified matches first, then anonymous memories to the nearest unclaimed truth.
+  return r;
+}
+
+/// For each true player, the WM player compared with it (-1: none): identified matches first,
+/// then anonymous memories to the nearest unclaimed truth within 5 m.
+std::array<int, kMaxPlayers> match_players(const WorldState& wm, const WorldState& truth) {
   std::array<int, kMaxPlayers> match{};
   match.fill(-1);
   std::array<bool, kMaxPlayers> used{};
@@ -70,30 +72,43 @@ int compare_world_states(const WorldState& wm, const WorldState& truth, bool see
       used[static_cast<std::size_t>(best)] = true;
     }
   }
-  for (int i = 0; i < truth.player_count && n < static_cast<int>(out.size()); ++i) {
-    const PlayerInfo& tp = truth.players[static_cast<std::size_t>(i)];
-    AccuracyRow& r = out[static_cast<std::size_t>(n++)];
-    r = AccuracyRow{};
-    r.time = truth.time;
-    r.kind = AccuracyRow::Kind::Player;
-    r.side = tp.side;
-    r.unum = tp.unum;
-    r.seen = seen;
-    r.true_dist = tp.pos.dist(self_true);
-    const int j = match[static_cast<std::size_t>(i)];
-    if (j >= 0) {
-      const PlayerInfo& wp = wm.players[static_cast<std::size_t>(j)];
-      r.identified = wp.unum == tp.unum && wp.side == tp.side;
-      r.pos_count = wp.pos_count;
-      r.vel_count = wp.vel_count;
-      r.pos_err = wp.pos.dist(tp.pos);
-      r.vel_err = wp.vel.dist(tp.vel);
-      r.body_err = wp.body_count < kNeverSeen ? angle_diff_deg(wp.body, tp.body) : -1.0;
-    } else {
-      r.pos_count = kNeverSeen;
-      r.vel_count = kNeverSeen;
-    }
+  return match;
+}
+
+AccuracyRow player_row(const WorldState& wm, const WorldState& truth, bool seen, const PlayerInfo& tp, int j) {
+  AccuracyRow r{};
+  r.time = truth.time;
+  r.kind = AccuracyRow::Kind::Player;
+  r.side = tp.side;
+  r.unum = tp.unum;
+  r.seen = seen;
+  r.true_dist = tp.pos.dist(truth.self.pos);
+  if (j < 0) {
+    r.pos_count = kNeverSeen;
+    r.vel_count = kNeverSeen;
+    return r;
   }
+  const PlayerInfo& wp = wm.players[static_cast<std::size_t>(j)];
+  r.identified = wp.unum == tp.unum && wp.side == tp.side;
+  r.pos_count = wp.pos_count;
+  r.vel_count = wp.vel_count;
+  r.pos_err = wp.pos.dist(tp.pos);
+  r.vel_err = wp.vel.dist(tp.vel);
+  r.body_err = wp.body_count < kNeverSeen ? angle_diff_deg(wp.body, tp.body) : -1.0;
+  return r;
+}
+
+}  // namespace
+
+int compare_world_states(const WorldState& wm, const WorldState& truth, bool seen,
+                         std::array<AccuracyRow, 2 + kMaxPlayers + 1>& out) {
+  int n = 0;
+  out[static_cast<std::size_t>(n++)] = self_row(wm, truth, seen);
+  out[static_cast<std::size_t>(n++)] = ball_row(wm, truth, seen);
+  const std::array<int, kMaxPlayers> match = match_players(wm, truth);
+  for (int i = 0; i < truth.player_count && n < static_cast<int>(out.size()); ++i)
+    out[static_cast<std::size_t>(n++)] =
+        player_row(wm, truth, seen, truth.players[static_cast<std::size_t>(i)], match[static_cast<std::size_t>(i)]);
   return n;
 }
 
