@@ -101,6 +101,9 @@ ParsedOptions parse_player_options(std::span<const std::string_view> args) {
     } else if (name == "--wm-accuracy-dir") {
       if (!take(v) || v.empty()) return fail("--wm-accuracy-dir needs a directory");
       o.wm_accuracy_dir = std::string(v);
+    } else if (name == "--belief-log") {
+      if (!take(v) || v.empty()) return fail("--belief-log needs a directory");
+      o.belief_log_dir = std::string(v);
     } else if (name == "--team-config") {
       if (!take(v) || v.empty()) return fail("--team-config needs a file");
       o.team_config = std::string(v);
@@ -112,6 +115,15 @@ ParsedOptions parse_player_options(std::span<const std::string_view> args) {
     } else if (name == "--init-timeout") {
       if (!take(v) || !to_double(v, o.init_timeout_seconds) || o.init_timeout_seconds <= 0)
         return fail("--init-timeout needs a positive number of seconds");
+    } else if (name == "--dataset-dir") {
+      if (!take(v) || v.empty()) return fail("--dataset-dir needs a directory");
+      o.dataset_dir = std::string(v);
+    } else if (name == "--dataset-match") {
+      if (!take(v) || !to_int(v, o.dataset_match) || o.dataset_match < 0 || o.dataset_match > 16000000)
+        return fail("--dataset-match needs a match number 0..16000000");
+    } else if (name == "--dataset-truth") {
+      if (!flag()) return fail("--dataset-truth takes no value");
+      o.dataset_truth = true;
     } else {
       return fail("unknown option '" + n + "' (see --help)");
     }
@@ -143,9 +155,15 @@ std::string player_usage(std::string_view program) {
       --team-config FILE  team configuration for a configured decision maker
       --wm-accuracy-dir DIR  with fullstate on, write the world model's per-cycle error
                           against the fullstate truth to DIR/<team>-<unum>.wm.csv
+      --belief-log DIR    write what the world model believes each cycle (ball, players,
+                          their counts) to DIR/<team>-<unum>.belief for fullback-replay --beliefs
       --server-wait SEC   give up when the server is silent this long (default 5)
       --init-attempts N   init datagrams to send before giving up (default 5)
       --init-timeout SEC  wait per init attempt (default 1)
+      --dataset-dir DIR   with --team-config: write a row per kick decision of the kick
+                          plugin into DIR (docs/dataset.md; overrides [dataset] dir)
+      --dataset-match N   the match number written in every dataset row
+      --dataset-truth     also write the features on the fullstate world (.truth.npy)
       --help              this text
 
 At exit one summary line is printed:
