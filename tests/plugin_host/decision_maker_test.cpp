@@ -61,7 +61,7 @@ TEST(PluginDecisionMaker, ViewSlotGetsThisCyclesKickDecision) {
   Fixture f;
   PluginRegistry reg = registry();
   PluginDecisionMaker dm(reg, f.role("[move]\nplugin = \"slow\"\n[move.params]\nsleep_ms = 0\n"
-                                     "[kick]\nplugin = \"chain\"\n"
+                                     "[kick]\nplugin = \"strict_params\"\n"
                                      "[view]\nplugin = \"fixture_view\"\n"),
                          7, nullptr);
   const auto holder = Scenario{}.self(7, {0, 0}, 0.0).ball({0.5, 0});
@@ -178,7 +178,7 @@ TEST(PluginDecisionMaker, KickObserverSeesPluginDecisionsNotFallbacks) {
   Fixture f;
   PluginRegistry reg = registry();
   RecordingObserver obs;
-  PluginDecisionMaker good(reg, f.role("[kick]\nplugin = \"chain\"\n"), 7, nullptr);
+  PluginDecisionMaker good(reg, f.role("[kick]\nplugin = \"strict_params\"\n"), 7, nullptr);
   good.set_kick_observer(&obs);
   const auto kickable = Scenario{}.time(42).self(7, {0, 0}).ball({0.5, 0});
   CommandSet out;
