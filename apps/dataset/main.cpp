@@ -30,7 +30,7 @@ namespace {
 constexpr std::string_view kUsage = R"(usage: fullback-dataset COMMAND ...
 
   collect --out DIR --matches N [--jobs J] [--half-time S] [--server PATH] [--opponent CMD]
-          [--team FILE] [--first-match K] [--no-truth] [--base-port P]
+          [--team FILE] [--first-match K] [--no-truth] [--base-port P] [--backend local|slurm ...]
       Plays N fullstate matches (server::fullstate_l/r on) of the dataset team (FILE, default
       config/teams/dataset.toml: the default team with the kick slot on the fullstate world)
       against the same team, or against CMD (a team start command; {host} {port}
@@ -38,6 +38,8 @@ constexpr std::string_view kUsage = R"(usage: fullback-dataset COMMAND ...
       Every player of a dataset team writes one row per kick decision into DIR (with the
       fullstate features beside, unless --no-truth); match logs go to DIR/matches. Shows
       progress, rows and rows/s. Server: fullback-sim from this build, or PATH (rcssserver).
+      --backend slurm plays the matches as a Slurm array job (DIR on a shared folder;
+      docs/cluster.md); its options are those of fullback-match, listed below.
   info DIR
       Rows, files, matches, columns, label distributions and missing rates.
   export-csv DIR FILE [--rows N]
@@ -106,6 +108,12 @@ int collect(int argc, char** argv, const char* argv0) {
       if (i + 1 >= argc) usage_error(a + " needs a value");
       return argv[++i];
     };
+    std::string backend_error;
+    switch (fullback::match::parse_backend_option(argc, argv, i, cfg.backend, backend_error)) {
+      case fullback::match::OptionParse::Ok: continue;
+      case fullback::match::OptionParse::Error: usage_error(backend_error);
+      case fullback::match::OptionParse::NotMine: break;
+    }
     if (a == "--out") out = value();
     else if (a == "--matches" || a == "-n") cfg.matches = to_int(a, value(), 1);
     else if (a == "--jobs" || a == "-j") cfg.jobs = to_int(a, value(), 1);
@@ -178,7 +186,7 @@ int collect(int argc, char** argv, const char* argv0) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string_view(argv[1]) == "--help" || std::string_view(argv[1]) == "-h") {
-    std::cout << kUsage;
+    std::cout << kUsage << "\ncollect's backend options (as fullback-match's):\n" << fullback::match::backend_usage();
     return argc < 2 ? 2 : 0;
   }
   const std::string cmd = argv[1];

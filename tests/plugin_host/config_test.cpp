@@ -42,7 +42,7 @@ std::string config_error(const std::filesystem::path& file) {
 
 TEST(TeamConfig, ReadsTeamServerRolesAndResolvesPaths) {
   test::TempDir dir;
-  dir.write("roles/field.toml", "[kick]\nplugin = \"chain\"\nworld = \"fullstate\"\n[kick.params]\npower = 80\n");
+  dir.write("roles/field.toml", "[kick]\nplugin = \"strict_params\"\nworld = \"fullstate\"\n[kick.params]\npower = 80\n");
   const auto file = dir.write("teams/t.toml", team_with(R"(
 [server]
 host = "10.0.0.5"
@@ -69,7 +69,7 @@ field = "../roles/field.toml"
   EXPECT_EQ(cfg.start_order().front(), 1);
   const RoleConfig& field = cfg.role_of(5);
   ASSERT_TRUE(field.kick);
-  EXPECT_EQ(field.kick->plugin, "chain");
+  EXPECT_EQ(field.kick->plugin, "strict_params");
   EXPECT_EQ(field.kick->world, WorldSource::Fullstate);
   EXPECT_EQ(field.kick->world_pos.str(), (dir.path() / "roles/field.toml").lexically_normal().string() + ":3:9");
   EXPECT_EQ(field.kick->params.get<double>("power"), 80.0);
@@ -92,6 +92,27 @@ field = { kick = { plugin = "a", world = "noisy" } }
   EXPECT_EQ(cfg.role_of(2).kick->world, WorldSource::Noisy);
 }
 
+TEST(TeamConfig, DatasetSection) {
+  test::TempDir dir;
+  const auto file = dir.write("teams/t.toml", team_with("[roles]\nkeeper = { goalie = true }\nfield = {}\n"
+                                                          "[dataset]\ndir = \"../data\"\ntruth = true\nflush_rows = 16\nmatch = 4\n"));
+  const TeamConfig cfg = load_team_config(file);
+  EXPECT_TRUE(cfg.dataset.enabled) << "a [dataset] table is on unless it says enabled = false";
+  EXPECT_EQ(cfg.dataset.dir, (dir.path() / "data").lexically_normal());
+  EXPECT_TRUE(cfg.dataset.truth);
+  EXPECT_EQ(cfg.dataset.flush_rows, 16);
+  EXPECT_EQ(cfg.dataset.match, 4);
+  EXPECT_FALSE(load_team_config(dir.write("teams/u.toml", team_with("[roles]\nkeeper = { goalie = true }\nfield = {}\n")))
+                   .dataset.enabled)
+      << "no [dataset]: off";
+  const auto bad = dir.write("teams/b.toml", team_with("[roles]\nkeeper = { goalie = true }\nfield = {}\n"
+                                                         "[dataset]\nflush_rows = 0\n"));
+  EXPECT_EQ(config_error(bad), bad.string() + ":7:14: [dataset] flush_rows must be 1..100000");
+  const auto typo = dir.write("teams/c.toml", team_with("[roles]\nkeeper = { goalie = true }\nfield = {}\n"
+                                                          "[dataset]\ntruht = true\n"));
+  EXPECT_EQ(config_error(typo), typo.string() + ":7:1: unknown key 'truht' in [dataset] (known: dir, enabled, flush_rows, match, truth)");
+}
+
 TEST(TeamConfig, UnknownKeyInTeamFile) {
   test::TempDir dir;
   const auto file = dir.write("t.toml", "[team]\nname = \"X\"\n[server]\nhost = \"h\"\n  prot = 6000\n");
@@ -100,7 +121,7 @@ TEST(TeamConfig, UnknownKeyInTeamFile) {
 
 TEST(TeamConfig, UnknownKeyInRoleSlot) {
   test::TempDir dir;
-  dir.write("field.toml", "[kick]\nplugin = \"chain\"\nwrld = \"noisy\"\n");
+  dir.write("field.toml", "[kick]\nplugin = \"strict_params\"\nwrld = \"noisy\"\n");
   const auto file = dir.write("t.toml", team_with("[roles]\nkeeper = { goalie = true }\nfield = \"field.toml\"\n"));
   EXPECT_EQ(config_error(file), (dir.path() / "field.toml").string() +
                                     ":3:1: unknown key 'wrld' in [kick] of role 'field' (known: budget_share, params, plugin, world)");
@@ -164,14 +185,14 @@ TEST(TeamConfig, MissingPluginNamesTheConfigLine) {
 
 TEST(TeamConfig, BadPluginParamsInRoleFileNameTheirLine) {
   test::TempDir dir;
-  const auto role_file = dir.write("back.toml", "[kick]\nplugin = \"chain\"\n[kick.params]\ndepth = 2\n  powr = 80\n");
+  const auto role_file = dir.write("back.toml", "[kick]\nplugin = \"strict_params\"\n[kick.params]\ndepth = 2\n  powr = 80\n");
   PluginRegistry reg({.search_dirs = {FIXTURE_DIR}, .unload = false, .add_default_dirs = false});
   try {
     PluginDecisionMaker dm(reg, load_role_file(role_file, "back"), 2, nullptr);
     FAIL();
   } catch (const PluginLoadError& e) {
     EXPECT_EQ(e.stage(), LoadStage::BadParams);
-    EXPECT_EQ(std::string(e.what()), role_file.string() + ":5:3: unknown key 'powr' for kick plugin 'chain' (known: power, depth)");
+    EXPECT_EQ(std::string(e.what()), role_file.string() + ":5:3: unknown key 'powr' for kick plugin 'strict_params' (known: power, depth)");
   }
 }
 

@@ -42,7 +42,8 @@ options (override the file, for a quick look):
   --plot-script P  goal-distribution plotter (default: tools/plot_experiment.py next to the source)
   -h, --help       this text
 
-where the matches run (fullback-match's backends; with slurm, --jobs tasks at a time):
+where the matches run (run only; --jobs is for the local backend, slurm submits every missing
+match at once):
 )";
 
 /// The build tree: fullback-experiment lives in <build>/bin.
@@ -104,10 +105,17 @@ int main(int argc, char** argv) {
   int matches = -1, half_time = -1, jobs = -1;
   std::string out, server_override, opponent_cmd, opponent_name;
   bool keep_logs = false;
-  std::string plot_script = FULLBACK_SOURCE_DIR "/tools/plot_experiment.py";
   fullback::match::BackendOptions backend;
+  std::string plot_script = FULLBACK_SOURCE_DIR "/tools/plot_experiment.py";
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "fullback-experiment: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
     std::string backend_error;
     switch (fullback::match::parse_backend_option(argc, argv, i, backend, backend_error)) {
       case fullback::match::OptionParse::Ok: continue;
@@ -116,13 +124,6 @@ int main(int argc, char** argv) {
         return 2;
       case fullback::match::OptionParse::NotMine: break;
     }
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "fullback-experiment: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
     if (a == "-h" || a == "--help") { std::cout << kUsage << fullback::match::backend_usage(); return 0; }
     else if (a == "--matches" || a == "-n") matches = integer(a, value(), 1);
     else if (a == "--half-time") half_time = integer(a, value(), 1);

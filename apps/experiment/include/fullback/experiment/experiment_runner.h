@@ -56,8 +56,8 @@ using RunProgressFn = std::function<void(const RunProgress&)>;
 struct RunOptions {
   std::filesystem::path build_dir;
   bool keep_game_logs = false;  ///< the .rcg files are large; the record keeps what the report needs
-  /// Where each match runs (fullback-match's backends: here, or one Slurm task per match with
-  /// `jobs` tasks at a time).
+  /// Local: `jobs` matches at once here. Slurm: every missing match in one batch of array jobs
+  /// (docs/cluster.md), the experiment's folder on a shared file system.
   match::BackendOptions backend;
 };
 
