@@ -6,6 +6,7 @@ add_library(fullback_sdk SHARED
   src/world_view.cpp
   src/actions.cpp
   src/behaviours.cpp
+  src/predictor.cpp
   src/plugin_params.cpp
 )
 add_library(Fullback::sdk ALIAS fullback_sdk)

@@ -1,6 +1,7 @@
 // linear (predictor): y = W * [1, ball.x, ball.y, ball.vx, ball.vy, self.x, self.y].
 // The weights file holds "rows 7" on its first line, then one row of 7 numbers per output;
 // '#' starts a comment. A file with other dimensions or non-numbers is a parameter error.
+// Its one output is "values" (plain numbers, one per row).
 #include <array>
 #include <fstream>
 #include <sstream>
@@ -51,9 +52,13 @@ class LinearPredictor final : public Predictor {
     if (rows == 0 || weights_.size() != rows * cols)
       throw ParamError(where + ": expected " + std::to_string(rows) + " rows of weights, found " + std::to_string(weights_.size() / kFeatures));
     rows_ = rows;
+    spec_.model = "linear weights " + file;
+    spec_.input_size = kFeatures;
+    spec_.output_size = rows;
+    spec_.outputs.push_back(PredictorOutput{"values", OutputKind::Values, 0, rows, {}});
   }
 
-  std::size_t output_size() const override { return rows_; }
+  const PredictorSpec& spec() const override { return spec_; }
 
   void predict(const WorldView& w, std::span<double> out) const override {
     const BallInfo& b = w.ball();
@@ -70,6 +75,7 @@ class LinearPredictor final : public Predictor {
  private:
   std::vector<double> weights_;
   std::size_t rows_ = 0;
+  PredictorSpec spec_;
 };
 
 }  // namespace

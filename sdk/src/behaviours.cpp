@@ -10,7 +10,6 @@ Plugin::~Plugin() = default;
 MoveBehaviour::~MoveBehaviour() = default;
 KickBehaviour::~KickBehaviour() = default;
 ViewBehaviour::~ViewBehaviour() = default;
-Predictor::~Predictor() = default;
 PluginContext::~PluginContext() = default;
 
 std::string_view plugin_kind_name(PluginKind k) {

@@ -53,6 +53,7 @@ target_compile_definitions(plugin_host_test PRIVATE
   FULLBACK_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/plugins")
 add_dependencies(plugin_host_test ${fixture_targets}
   fullback-move-starter_positioning fullback-kick-starter_kick fullback-view-starter_view fullback-predictor-linear
+  fullback-predictor-dnn
   fullback-move-formation fullback-kick-chain fullback-view-tactical)
 gtest_discover_tests(plugin_host_test)
 

@@ -41,8 +41,12 @@ TEST(StarterView, ScansWideWhenTheBallIsLost) {
 // A predictor stub: the ball is expected at (0, -30).
 class FixedBallPredictor : public Predictor {
  public:
-  std::size_t output_size() const override { return 2; }
+  FixedBallPredictor() { spec_.output_size = 2; }
+  const PredictorSpec& spec() const override { return spec_; }
   void predict(const WorldView&, std::span<double> out) const override { out[0] = 0; out[1] = -30; }
+
+ private:
+  PredictorSpec spec_;
 };
 
 TEST(StarterView, AsksItsPredictorWhereALostBallIs) {

@@ -13,6 +13,8 @@ const Predictor* PlayerPluginContext::predictor(std::string_view name) const {
   return it == predictors_.end() ? nullptr : it->second.get();
 }
 
+const WorldState* PlayerPluginContext::world(WorldSource source) const { return source == WorldSource::Fullstate ? fwm_ : wm_; }
+
 void PlayerPluginContext::add_predictor(std::string name, PluginPtr<Predictor> p) {
   predictors_.insert_or_assign(std::move(name), std::move(p));
 }
@@ -63,8 +65,11 @@ bool should_log(std::uint64_t n) { return n <= 3 || n % 100 == 0; }
 
 PluginDecisionMaker::PluginDecisionMaker(PluginRegistry& registry, const RoleConfig& role, int unum, std::ostream* log)
     : role_name_(role.name), unum_(unum), log_(log), context_(std::make_unique<PlayerPluginContext>(role.name, unum)) {
-  for (const auto& pc : role.predictors)
-    context_->add_predictor(pc.name, make_slot<Predictor>(registry, *context_, pc.plugin, pc.plugin_pos, pc.params));
+  for (const auto& pc : role.predictors) {
+    auto p = make_slot<Predictor>(registry, *context_, pc.plugin, pc.plugin_pos, pc.params);
+    if (pc.world) p->set_world(*pc.world);
+    context_->add_predictor(pc.name, std::move(p));
+  }
   for (Slot s : {Slot::Move, Slot::Kick, Slot::View}) {
     SlotRuntime& rt = slots_[static_cast<std::size_t>(s)];
     rt.slot = s;
@@ -150,6 +155,12 @@ void PluginDecisionMaker::decide(const agent::DecisionInput& in, CommandSet& out
   };
 
   if (!in.wm.valid) return;  // nothing sensible to decide on yet
+  // Behaviours reach this cycle's worlds through the context (for predictors of another world).
+  struct Worlds {
+    PlayerPluginContext& ctx;
+    ~Worlds() { ctx.set_worlds(nullptr, nullptr); }
+  } const worlds{*context_};
+  context_->set_worlds(&in.wm, in.fwm);
 
   // ---- body: kick slot when the ball is kickable (on the kick slot's world), else move ----
   SlotRuntime& kick_rt = slots_[static_cast<std::size_t>(Slot::Kick)];

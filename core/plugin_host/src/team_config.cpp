@@ -125,10 +125,13 @@ class TableReader {
   std::set<std::string> read_;
 };
 
-Params params_from_table(const toml::table* t, const std::string& file, const SourcePos& slot_pos) {
-  std::map<std::string, ParamValue, std::less<>> values;
-  if (!t) return Params(std::move(values), "plugin", slot_pos);
-  for (const auto& [k, n] : *t) {
+using ParamValues = std::map<std::string, ParamValue, std::less<>>;
+
+// Adds the parameters of `t` to `values`, except the keys in `skip`; a key already there is an error.
+void add_param_values(const toml::table& t, const std::string& file, ParamValues& values,
+                      std::initializer_list<std::string_view> skip = {}) {
+  for (const auto& [k, n] : t) {
+    if (std::find(skip.begin(), skip.end(), k.str()) != skip.end()) continue;
     ParamValue v;
     v.where = pos_of(n, file);
     v.key_where = k.source().begin.line > 0
@@ -151,8 +154,15 @@ Params params_from_table(const toml::table* t, const std::string& file, const So
     } else {
       fail(v.where, "parameter '" + key + "': tables are not parameters");
     }
+    if (values.count(key)) fail(v.key_where, "parameter '" + key + "' is given twice");
     values.emplace(key, std::move(v));
   }
+}
+
+Params params_from_table(const toml::table* t, const std::string& file, const SourcePos& slot_pos) {
+  ParamValues values;
+  if (!t) return Params(std::move(values), "plugin", slot_pos);
+  add_param_values(*t, file, values);
   return Params(std::move(values), "plugin", pos_of(*t, file));
 }
 
@@ -268,7 +278,17 @@ RoleConfig read_role(const toml::table& t, const std::string& file, const std::s
       pc.name = pname;
       pc.plugin = resolve_plugin(pr.req<std::string>("plugin", "a string (plugin name or path)"), file);
       pc.plugin_pos = pr.pos(*pt->get("plugin"));
-      pc.params = params_from_table(pr.table("params"), file, pr.pos());
+      if (auto w = pr.opt<std::string>("world", "\"noisy\" or \"fullstate\"")) {
+        pc.world = parse_world(*w);
+        if (!pc.world) fail(pr.pos(*pt->get("world")), "world in [predictors." + pname + "] of " + where + " must be \"noisy\" or \"fullstate\", got \"" + *w + "\"");
+        pc.world_pos = pr.pos(*pt->get("world"));
+      }
+      // The plugin's parameters: the table's own keys (weights = ...) and its [params] table.
+      ParamValues values;
+      for (const auto& kv : *pt) pr.node(kv.first.str());  // every other key is a parameter
+      add_param_values(*pt, file, values, {"plugin", "world", "params"});
+      if (const toml::table* extra = pr.table("params")) add_param_values(*extra, file, values);
+      pc.params = Params(std::move(values), "plugin", pr.pos());
       pr.finish();
       role.predictors.push_back(std::move(pc));
     }

@@ -15,6 +15,9 @@ const Predictor* TestContext::predictor(std::string_view name) const {
 
 void TestContext::add_predictor(std::string name, const Predictor& p) { predictors_[std::move(name)] = &p; }
 
+const WorldState* TestContext::world(WorldSource source) const { return worlds_[source == WorldSource::Fullstate ? 1 : 0]; }
+void TestContext::set_world(WorldSource source, const WorldState* state) { worlds_[source == WorldSource::Fullstate ? 1 : 0] = state; }
+
 namespace {
 std::string owner_of(const PluginDescriptor& d) {
   return std::string(plugin_kind_name(d.kind)) + " plugin '" + (d.name ? d.name : "?") + "'";

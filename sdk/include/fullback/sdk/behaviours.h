@@ -10,18 +10,11 @@
 
 #include <fullback/sdk/actions.h>
 #include <fullback/sdk/export.h>
+#include <fullback/sdk/plugin_base.h>
+#include <fullback/sdk/predictor.h>
 #include <fullback/sdk/world_view.h>
 
 namespace fullback {
-
-enum class PluginKind : std::uint32_t { Move = 1, Kick = 2, View = 3, Predictor = 4 };
-FULLBACK_SDK_API std::string_view plugin_kind_name(PluginKind k);  ///< "move", "kick", ...
-
-/// Common base of every plugin object (virtual destructor; the host deletes through it).
-class FULLBACK_SDK_API Plugin {
- public:
-  virtual ~Plugin();
-};
 
 /// Ball not kickable: positioning, interception, marking.
 class FULLBACK_SDK_API MoveBehaviour : public Plugin {
@@ -69,17 +62,6 @@ class FULLBACK_SDK_API ViewBehaviour : public Plugin {
   virtual ViewDecision decide(const WorldView& world, const CommandSet& body_so_far) = 0;
 };
 
-/// Maps a world view to a prediction vector (e.g. where the ball or an opponent will be).
-/// Several may be loaded per player; behaviours look them up by name in the PluginContext.
-class FULLBACK_SDK_API Predictor : public Plugin {
- public:
-  static constexpr PluginKind kKind = PluginKind::Predictor;
-  ~Predictor() override;
-  virtual std::size_t output_size() const = 0;
-  /// Writes output_size() values into `out` (which has at least that many). Allocates nothing.
-  virtual void predict(const WorldView& world, std::span<double> out) const = 0;
-};
-
 /// What a plugin knows of where it runs, and how it reaches the player's predictors.
 class FULLBACK_SDK_API PluginContext {
  public:
@@ -88,6 +70,11 @@ class FULLBACK_SDK_API PluginContext {
   virtual int unum() const = 0;
   /// The predictor configured under that name for this player, or nullptr.
   virtual const Predictor* predictor(std::string_view name) const = 0;
+  /// predictor(name), or a ParamError naming the role when it has none (call it when loading).
+  const Predictor& require_predictor(std::string_view name) const;
+  /// This cycle's world of that source while the host runs a decision; nullptr otherwise (or
+  /// without fullstate). How a behaviour gives a predictor the world it reads (world_for()).
+  virtual const WorldState* world(WorldSource source) const;
 };
 
 }  // namespace fullback

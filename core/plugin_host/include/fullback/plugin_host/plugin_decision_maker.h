@@ -34,11 +34,16 @@ class PlayerPluginContext : public PluginContext {
   std::string_view role() const override { return role_; }
   int unum() const override { return unum_; }
   const Predictor* predictor(std::string_view name) const override;
+  const WorldState* world(WorldSource source) const override;
   void add_predictor(std::string name, PluginPtr<Predictor> p);
+  /// The worlds of the decision being run (nullptr, nullptr after it).
+  void set_worlds(const WorldState* wm, const WorldState* fwm) { wm_ = wm; fwm_ = fwm; }
 
  private:
   std::string role_;
   int unum_;
+  const WorldState* wm_ = nullptr;
+  const WorldState* fwm_ = nullptr;
   std::map<std::string, PluginPtr<Predictor>, std::less<>> predictors_;
 };
 

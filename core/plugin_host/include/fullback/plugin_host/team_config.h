@@ -37,7 +37,9 @@ struct PredictorConfig {
   std::string name;            ///< what behaviours ask the PluginContext for
   std::string plugin;
   SourcePos plugin_pos;
-  Params params;
+  std::optional<WorldSource> world;  ///< `world =`; empty: the world its model was made for
+  SourcePos world_pos;
+  Params params;               ///< the table's other keys (`weights = ...`) and its [params] table
 };
 
 struct RoleConfig {

@@ -24,11 +24,15 @@ class FULLBACK_SDK_API TestContext : public PluginContext {
   std::string_view role() const override { return role_; }
   int unum() const override { return unum_; }
   const Predictor* predictor(std::string_view name) const override;
+  const WorldState* world(WorldSource source) const override;
   void add_predictor(std::string name, const Predictor& p);
+  /// What world() returns for that source (the state must outlive the context's use).
+  void set_world(WorldSource source, const WorldState* state);
 
  private:
   std::string role_;
   int unum_;
+  const WorldState* worlds_[2] = {nullptr, nullptr};
   std::map<std::string, const Predictor*, std::less<>> predictors_;
 };
 
