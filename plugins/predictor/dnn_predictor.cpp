@@ -2,14 +2,22 @@
 // docs/predictors.md). Its outputs are the file's named outputs; the world it reads is the
 // file's `world` unless the TOML table sets `world =`.
 //
-// Its input is computed from the world view. A file with "schema none" (and a CppDNN file)
-// reads the basic input: ball x, y, vx, vy, self x, y (own-team frame). A file with a schema
-// hash is for the dataset feature schema, refused unless this build's schema has that hash.
+// Its input is computed from the world view:
+//  - a file with a schema hash reads the dataset features (sdk/features: the extractor the
+//    dataset writer uses), in the file's sorting, normalised by the schema; the hash must be
+//    this build's schema hash and the inputs its feature count;
+//  - a file with "schema none" (and a CppDNN file) reads the basic input: ball x, y, vx, vy,
+//    self x, y (own-team frame), for small hand-made or toy models.
+// The file's own `normalize` is applied after either (by the evaluator).
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <fullback/dnn/model.h>
+#include <fullback/sdk/features/extractor.h>
+#include <fullback/sdk/features/schema.h>
+#include <fullback/sdk/features/sorting.h>
 #include <fullback/sdk/plugin.h>
 
 namespace {
@@ -28,7 +36,7 @@ void basic_input(const WorldView& w, float* dst) {
 dnn::Model load(const Params& p) {
   const std::string file = p.get_path("weights");
   dnn::LoadOptions opt;
-  opt.refuse_unknown_schema = true;  // no feature extractor in this build yet
+  opt.expected_schema = features::dataset_schema().hash();
   try {
     return dnn::load_model(file, opt);
   } catch (const dnn::ModelError& e) {
@@ -47,10 +55,15 @@ class DnnPredictor final : public Predictor {
       : model_(load(p)),
         max_batch_(static_cast<std::size_t>(p.get<int>("max_batch", {.min = 1, .max = 4096, .fallback = 32}))),
         eval_(model_, max_batch_) {
-    if (model_.input_size() != kBasicInputs)
+    const std::size_t expected = model_.schema_hash ? static_cast<std::size_t>(features::kFeatureCount) : kBasicInputs;
+    if (model_.input_size() != expected)
       throw ParamError(p.find("weights")->where.str() + ": weights for " + p.owner() + ": " + model_.file + " has " +
-                       std::to_string(model_.input_size()) + " inputs, expected " + std::to_string(kBasicInputs) +
-                       " (schema none: ball x, y, vx, vy, self x, y)");
+                       std::to_string(model_.input_size()) + " inputs, expected " + std::to_string(expected) +
+                       (model_.schema_hash ? " (the feature schema's features)" : " (schema none: ball x, y, vx, vy, self x, y)"));
+    if (model_.schema_hash) {
+      sorting_ = model_.sorting.empty() ? std::nullopt : features::parse_sorting(model_.sorting);
+      raw_.resize(features::kFeatureCount);
+    }
     spec_.model = "dnn weights " + model_.file;
     spec_.world = model_.world;
     spec_.schema_hash = model_.schema_hash;
@@ -72,7 +85,7 @@ class DnnPredictor final : public Predictor {
   const PredictorSpec& spec() const override { return spec_; }
 
   void predict(const WorldView& w, std::span<double> out) const override {
-    basic_input(w, in_.data());
+    input(w, in_.data());
     run(1, out);
   }
 
@@ -81,13 +94,26 @@ class DnnPredictor final : public Predictor {
     for (std::size_t done = 0; done < worlds.size() && (done + 1) * n_out <= out.size();) {
       std::size_t n = std::min(max_batch_, worlds.size() - done);
       n = std::min(n, out.size() / n_out - done);
-      for (std::size_t i = 0; i < n; ++i) basic_input(worlds[done + i], in_.data() + i * spec_.input_size);
+      for (std::size_t i = 0; i < n; ++i) input(worlds[done + i], in_.data() + i * spec_.input_size);
       run(n, out.subspan(done * n_out, n * n_out));
       done += n;
     }
   }
 
  private:
+  // One sample's network input (before the file's normalize) into dst.
+  void input(const WorldView& w, float* dst) const {
+    if (!model_.schema_hash) return basic_input(w, dst);
+    const std::span<float> x(dst, features::kFeatureCount);
+    if (!sorting_) {
+      features::extract_features(w, x);
+    } else {
+      features::extract_features(w, raw_);
+      features::apply_sorting(raw_, *sorting_, x);
+    }
+    features::normalise_features(x);
+  }
+
   void run(std::size_t n, std::span<double> out) const {
     eval_.run({in_.data(), n * spec_.input_size}, n, {out_.data(), n * spec_.output_size});
     const std::size_t m = std::min(out.size(), n * spec_.output_size);
@@ -99,7 +125,8 @@ class DnnPredictor final : public Predictor {
   PredictorSpec spec_;
   // Scratch memory sized at load time: queries allocate nothing (one object per player).
   mutable dnn::Evaluator eval_;
-  mutable std::vector<float> in_, out_;
+  std::optional<features::Sorting> sorting_;
+  mutable std::vector<float> in_, out_, raw_;
 };
 
 }  // namespace

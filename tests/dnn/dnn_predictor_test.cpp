@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fullback/sdk/features/layout.h>
+#include <fullback/sdk/features/schema.h>
 #include <fullback/testkit/run_decision.h>
 
 #include "test_data.h"
@@ -160,8 +162,45 @@ TEST(DnnPredictor, BadFilesAreParamErrorsNamingTheTomlAndTheFileLine) {
   hashed.replace(hashed.find("\nschema none"), 12, "\nschema 0123456789abcdef");
   const std::string h = write_file("hashed.txt", hashed);
   EXPECT_EQ(load_error(h), "t.toml:1:11: weights for predictor plugin 'dnn': " + h +
-                               ":4: schema 0123456789abcdef: this build has no dataset feature extractor, expected 'none'");
+                               ":4: schema 0123456789abcdef does not match the feature schema of this build, expected " +
+                               features::dataset_schema().hash_hex() + " (the network was trained on other features)");
   EXPECT_NE(load_error("/nonexistent/w.txt").find("/nonexistent/w.txt: cannot open the network file"), std::string::npos);
+}
+
+// A network on the dataset's features: the schema's hash, its feature count, a sorting. Its
+// one output copies the normalised ball x, so it shows what input the plugin computed.
+TEST(DnnPredictor, SchemaFilesReadTheSdkFeatures) {
+  const auto& schema = features::dataset_schema();
+  const int ball_x = schema.index("ball_x");
+  ASSERT_GE(ball_x, features::kRowFeatureBegin) << "the schema names the ball's x 'ball_x'";
+  const int col = ball_x - features::kRowFeatureBegin;
+  const std::size_t n = features::kFeatureCount;
+  const auto net_text = [&](std::size_t inputs) {
+    std::string t = "fullback-dnn 1\nschema " + schema.hash_hex() + "\nsorting unum\nworld fullstate\ninputs " +
+                    std::to_string(inputs) + "\nnormalize";
+    for (std::size_t i = 0; i < inputs; ++i) t += " 0";
+    for (std::size_t i = 0; i < inputs; ++i) t += " 1";
+    t += "\nlayers 1\nlayer linear 1 " + std::to_string(inputs) + "\n";
+    for (std::size_t i = 0; i < inputs; ++i) t += (static_cast<int>(i) == col ? "1 " : "0 ");
+    return t + "\n0\noutputs 1\noutput ball_x identity 0 1\nend\n";
+  };
+  const std::string text = net_text(n);
+  const testkit::TestContext ctx;
+  const auto pred = make(write_file("schema.txt", text), ctx);
+  EXPECT_EQ(pred->spec().schema_hash, schema.hash());
+  EXPECT_EQ(pred->spec().sorting, "unum");
+  const auto s = Scenario{}.source(WorldSource::Fullstate).self(7, {0, 0}).ball({10, 5}).teammate(9, {20, 3}).opponent(4, {15, -2});
+  const auto d = testkit::decide_once(*pred, s);
+  const auto& c = schema.columns()[static_cast<std::size_t>(ball_x)];
+  ASSERT_EQ(d.prediction.size(), 1u);
+  EXPECT_NEAR(d.prediction[0], (10.0 - c.shift) * c.scale, 1e-4);
+
+  // The same net with one input fewer is refused.
+  const std::string short_file = write_file("short.txt", net_text(n - 1));
+  EXPECT_NE(load_error(short_file).find(short_file + " has " + std::to_string(n - 1) + " inputs, expected " + std::to_string(n) +
+                                        " (the feature schema's features)"),
+            std::string::npos)
+      << load_error(short_file);
 }
 
 }  // namespace

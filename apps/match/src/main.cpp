@@ -11,6 +11,7 @@
 
 #include <fullback/match/match_report.h>
 #include <fullback/match/match_runner.h>
+#include <fullback/replay/match_replays.h>
 
 namespace {
 
@@ -39,7 +40,12 @@ options:
   --out DIR             output directory (default match-out)
   --shot-margin M       metres outside the posts that still count as a shot (default 1)
   --plot-script PATH    goal-distribution plotter (default: tools/plot_goals.py next to the source)
+  --no-replay           no replay page per match (default: OUT/match_N/match_N.html, linked
+                        from summary.md with each goal's cycle, match_N.html#t=CYCLE)
   -h, --help            this text
+
+where the matches run (-j and --base-port are for the local backend; a Slurm task finds free
+ports from --base-port on its node):
 )";
 
 void progress_bar(const std::vector<fullback::match::MatchResult>& done, int total) {
@@ -59,6 +65,7 @@ int main(int argc, char** argv) {
   fullback::match::RunnerConfig cfg;
   cfg.server = "fullback-sim";
   std::string plot_script = FULLBACK_SOURCE_DIR "/tools/plot_goals.py";
+  bool replays = true;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
     auto value = [&](const char* what) -> std::string {
@@ -78,7 +85,15 @@ int main(int argc, char** argv) {
       }
       return static_cast<int>(n);
     };
-    if (a == "-h" || a == "--help") { std::cout << kUsage; return 0; }
+    std::string backend_error;
+    switch (fullback::match::parse_backend_option(argc, argv, i, cfg.backend, backend_error)) {
+      case fullback::match::OptionParse::Ok: continue;
+      case fullback::match::OptionParse::Error:
+        std::fprintf(stderr, "fullback-match: %s\n", backend_error.c_str());
+        return 2;
+      case fullback::match::OptionParse::NotMine: break;
+    }
+    if (a == "-h" || a == "--help") { std::cout << kUsage << fullback::match::backend_usage(); return 0; }
     else if (a == "--left") cfg.left_cmd = value("--left");
     else if (a == "--right") cfg.right_cmd = value("--right");
     else if (a == "--left-name") cfg.left_name = value("--left-name");
@@ -95,6 +110,7 @@ int main(int argc, char** argv) {
     else if (a == "--min-players") cfg.min_players = integer("--min-players");
     else if (a == "--out") cfg.out_dir = value("--out");
     else if (a == "--plot-script") plot_script = value("--plot-script");
+    else if (a == "--no-replay") replays = false;
     else if (a == "--shot-margin") {
       const std::string v = value("--shot-margin");
       char* end = nullptr;
@@ -122,13 +138,26 @@ int main(int argc, char** argv) {
 
   fullback::match::write_console_table(std::cout, info, summary);
   const std::filesystem::path out(cfg.out_dir);
+  // A browser replay beside each game log (the runner names them OUT/match_N/match_N.rcg).
+  std::vector<fullback::replay::MatchReplay> pages;
+  if (replays) {
+    for (const auto& r : results) {
+      const std::string name = "match_" + std::to_string(r.index);
+      const std::filesystem::path rcg = out / name / (name + ".rcg");
+      if (!std::filesystem::exists(rcg)) continue;
+      pages.push_back(fullback::replay::write_match_replay(r.index, rcg, out / name / (name + ".html")));
+      if (!pages.back().error.empty()) std::fprintf(stderr, "fullback-match: replay: %s\n", pages.back().error.c_str());
+    }
+  }
   {
     std::ofstream json(out / "summary.json");
     fullback::match::write_json(json, info, summary, results);
     std::ofstream md(out / "summary.md");
     fullback::match::write_markdown(md, info, summary);
+    fullback::replay::write_replay_links(md, pages, out);
   }
   std::cout << "reports: " << (out / "summary.json").string() << ", " << (out / "summary.md").string() << '\n';
+  if (!pages.empty()) std::cout << "replays: " << (out / "match_N" / "match_N.html").string() << " (linked from summary.md)\n";
   if (std::filesystem::exists(plot_script) && std::filesystem::exists("/usr/bin/python3")) {
     const std::string cmd = "/usr/bin/python3 '" + plot_script + "' '" + (out / "summary.json").string() + "' '" +
                             (out / "goals.png").string() + "'";
