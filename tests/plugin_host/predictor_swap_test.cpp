@@ -41,8 +41,9 @@ std::filesystem::path copy_starter_team(const test::TempDir& dir) {
   const auto team = dir.path() / "config/teams/starter.toml";
   std::string text = read(team);
   const std::string paths_line = "paths = [\"../../build/plugins\"]";
-  ASSERT_NE(text.find(paths_line), std::string::npos);
-  text.replace(text.find(paths_line), paths_line.size(), "paths = [\"" FULLBACK_PLUGIN_DIR "\"]");
+  EXPECT_NE(text.find(paths_line), std::string::npos);
+  if (text.find(paths_line) != std::string::npos)
+    text.replace(text.find(paths_line), paths_line.size(), "paths = [\"" FULLBACK_PLUGIN_DIR "\"]");
   std::ofstream(team) << text;
   return team;
 }
