@@ -8,6 +8,11 @@
 // planned pass target before the kick turns the neck itself (Actions::look_at_dir); with
 // `kick_neck` the view keeps that neck and only chooses the width. A ball within the visible
 // distance is sensed whatever the face, so the neck is then free to scan (`feel_ball`).
+//
+// With `guide_predictor` (receiver_guide.h) the holder asks the pass predictor whom it would pass
+// to; when that teammate was seen more than `guide_stale_count` cycles ago, it looks at him this
+// cycle (the narrowest view that reaches him) instead of the rules below. No shot or clearance
+// decided by the kick slot this cycle is guided (the view gets the KickDecision).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -19,6 +24,7 @@
 #include <fullback/sdk/skills/intercept_table.h>
 #include <fullback/sdk/skills/physics.h>
 
+#include "receiver_guide.h"
 #include "view_staleness.h"
 
 namespace {
@@ -44,9 +50,13 @@ class TacticalView final : public ViewBehaviour {
       ParamSpec{"kick_neck", "bool", "true", "keep a neck turn the kick slot made this cycle (look at its pass target)"},
       ParamSpec{"feel_ball", "bool", "true", "ball within the visible distance next cycle: scan, it is sensed anyway"},
       ParamSpec{"holder_scan_forward", "double", "1.0", "holding the ball: extra scan weight of directions towards their goal"},
+      ParamSpec{"guide_predictor", "string", "", "predictor (with a target_unum distribution) guiding the holder's view; empty: off"},
+      ParamSpec{"guide_stale_count", "int", "2", "predicted receiver seen more cycles ago than this: look at him"},
+      ParamSpec{"guide_min_probability", "double", "0", "only a prediction at least this likely guides the view"},
+      ParamSpec{"guide_near_ball", "double", "0", "teammates this close to the ball (m) also query the predictor; 0: the holder only"},
   };
 
-  TacticalView(const PluginContext&, const Params& p)
+  TacticalView(const PluginContext& ctx, const Params& p)
       : near_dist_(p.get<double>("near_dist", {.min = 0, .max = 120, .fallback = 10})),
         stale_count_(p.get<int>("stale_count", {.min = 1, .max = 100, .fallback = 3})),
         lost_count_(p.get<int>("lost_count", {.min = 1, .max = 1000, .fallback = 30})),
@@ -60,7 +70,8 @@ class TacticalView final : public ViewBehaviour {
         pitch_check_(p.get<bool>("pitch_check", {.fallback = true})),
         kick_neck_(p.get<bool>("kick_neck", {.fallback = true})),
         feel_ball_(p.get<bool>("feel_ball", {.fallback = true})),
-        holder_forward_(p.get<double>("holder_scan_forward", {.min = 0, .max = 10, .fallback = 1.0})) {
+        holder_forward_(p.get<double>("holder_scan_forward", {.min = 0, .max = 10, .fallback = 1.0})),
+        guide_(ctx, p) {
     if (lost_count_ <= stale_count_)
       throw ParamError(p.find("lost_count") ? p.find("lost_count")->where.str() + ": key 'lost_count' for " + p.owner() +
                                                   " must be greater than stale_count (" + std::to_string(stale_count_) + ")"
@@ -70,7 +81,7 @@ class TacticalView final : public ViewBehaviour {
       throw ParamError(p.table_pos().str() + ": wide_dist for " + p.owner() + " must not be below narrow_dist");
   }
 
-  ViewDecision decide(const WorldView& w, const CommandSet& body, const KickDecision* /*kick*/) override {
+  ViewDecision decide(const WorldView& w, const CommandSet& body, const KickDecision* kick) override {
     const WorldState& ws = w.state();
     const SelfInfo& me = w.self();
     const ServerParams& sp = w.server_params();
@@ -99,6 +110,10 @@ class TacticalView final : public ViewBehaviour {
       return d;
     }
 
+    if (const PlayerInfo* r = guide_.stale_receiver(w, kick, lost_count_)) {
+      if (look_at(w, r->pos + r->vel, self_next, lo, hi, d)) return d;
+    }
+
     if (const auto* k = std::get_if<Kick>(&body.body); k && follow_kick_ && ball.pos_valid()) {
       const Vec2 rel = skills::to_body_frame(ball.pos, me.pos, me.body);
       const double rate = skills::kick_power_rate(sp, w.self_type(), rel);
@@ -117,6 +132,24 @@ class TacticalView final : public ViewBehaviour {
   }
 
  private:
+  /// Sees `target` next cycle with the narrowest view whose reachable cone keeps it ball_margin
+  /// inside (narrow: a see every cycle); false when no width reaches it.
+  bool look_at(const WorldView& w, Vec2 target, Vec2 self_next, double lo, double hi, ViewDecision& d) const {
+    const double dir = (target - self_next).dir_deg();
+    const double rel = normalize_deg(dir - (lo + hi) * 0.5);
+    const double unwrapped = (lo + hi) * 0.5 + rel;
+    const double miss = std::fabs(unwrapped - std::clamp(unwrapped, lo, hi));
+    for (ViewWidth width : {ViewWidth::Narrow, ViewWidth::Normal, ViewWidth::Wide}) {
+      const double half = visible_angle_deg(width, w.server_params().visible_angle) * 0.5;
+      if (miss > half - ball_margin_) continue;
+      d.width = width;
+      d.turn_neck = true;
+      d.face_dir = keep_in_view(dir, half, lo, hi);
+      return true;
+    }
+    return false;
+  }
+
   static bool special_mode(const WorldView& w) {
     const PlayMode m = w.play_mode();
     return w.is_before_kick_off() || m == PlayMode::Goal_l || m == PlayMode::Goal_r || m == PlayMode::TimeOver;
@@ -196,6 +229,7 @@ class TacticalView final : public ViewBehaviour {
   bool pitch_check_;
   bool kick_neck_, feel_ball_;
   double holder_forward_;
+  view::ReceiverGuide guide_;
 
   StalenessMap map_;
   std::array<double, kSectors> weight_{};

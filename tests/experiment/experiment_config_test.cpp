@@ -84,7 +84,7 @@ TEST(ExperimentConfig, ErrorsNameTheFileLineAndField) {
 }
 
 TEST(ExperimentConfig, ShippedExperimentsLoad) {
-  for (const char* f : {"three-modes.toml"}) {
+  for (const char* f : {"three-modes.toml", "predictor-view.toml"}) {
     const fs::path p = fs::path(FULLBACK_SOURCE_DIR) / "experiments" / f;
     const auto c = load_experiment(p, "/b");
     EXPECT_GE(c.arms.size(), 2u) << f;

@@ -60,6 +60,26 @@ TEST(ShippedTeam, PaperModesAreTheDefaultTeam) {
   }
 }
 
+// The guided-view arm of experiments/predictor-view.toml: the default team whose field players'
+// tactical view is guided by a dnn receiver predictor (its weights ship separately).
+TEST(ShippedTeam, GuidedViewTeamIsTheDefaultTeamWithAGuidedView) {
+  const auto def = load_team_config(std::string(FULLBACK_SOURCE_DIR "/config/teams/default.toml"));
+  const auto guided = load_team_config(std::string(FULLBACK_SOURCE_DIR "/experiments/teams/predictor-view.toml"));
+  EXPECT_NE(guided.team_name, def.team_name);
+  for (int unum = 1; unum <= 11; ++unum) {
+    const RoleConfig& g = guided.role_of(unum);
+    EXPECT_EQ(g.move->plugin, def.role_of(unum).move->plugin) << unum;
+    EXPECT_EQ(g.kick->plugin, def.role_of(unum).kick->plugin) << unum;
+    EXPECT_EQ(g.view->plugin, "tactical") << unum;
+    EXPECT_EQ(g.view->world, WorldSource::Noisy) << unum;
+    if (unum == 1) continue;  // the goalie keeps the default view
+    EXPECT_EQ(g.view->params.get<std::string>("guide_predictor", {.fallback = std::string()}), "receiver") << unum;
+    ASSERT_EQ(g.predictors.size(), 1u) << unum;
+    EXPECT_EQ(g.predictors[0].name, "receiver");
+    EXPECT_EQ(g.predictors[0].plugin, "dnn");
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Config, ShippedTeam,
                          ::testing::Values("starter", "default", "paper-noisy", "paper-kick-fullstate",
                                            "paper-fullstate"));
