@@ -24,3 +24,8 @@ add_test(NAME slurm_series
                  $<TARGET_FILE_DIR:fullback-match> $<TARGET_FILE:fullback-sim>)
 set_tests_properties(slurm_series PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900
                      RESOURCE_LOCK fullback_match)
+# Under the sanitizers it would only play the same matches slower: the backend's logic is in
+# match_test (fake sbatch/squeue), which runs there.
+if(FULLBACK_SANITIZE)
+  set_tests_properties(slurm_series PROPERTIES DISABLED TRUE)
+endif()
