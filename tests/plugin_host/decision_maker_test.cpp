@@ -31,7 +31,7 @@ TEST(PluginDecisionMaker, KickableRunsKickSlotElseMoveSlotAndViewEveryCycle) {
   Fixture f;
   PluginRegistry reg = registry();
   PluginDecisionMaker dm(reg, f.role("[move]\nplugin = \"slow\"\n[move.params]\nsleep_ms = 0\n"
-                                     "[kick]\nplugin = \"chain\"\n[kick.params]\npower = 33\n"
+                                     "[kick]\nplugin = \"strict_params\"\n[kick.params]\npower = 33\n"
                                      "[view]\nplugin = \"starter_view\"\n"),
                          7, nullptr);
   const auto kickable = Scenario{}.self(7, {0, 0}).ball({0.5, 0});
@@ -61,7 +61,7 @@ TEST(PluginDecisionMaker, ViewSlotGetsThisCyclesKickDecision) {
   Fixture f;
   PluginRegistry reg = registry();
   PluginDecisionMaker dm(reg, f.role("[move]\nplugin = \"slow\"\n[move.params]\nsleep_ms = 0\n"
-                                     "[kick]\nplugin = \"chain\"\n"
+                                     "[kick]\nplugin = \"strict_params\"\n"
                                      "[view]\nplugin = \"fixture_view\"\n"),
                          7, nullptr);
   const auto holder = Scenario{}.self(7, {0, 0}, 0.0).ball({0.5, 0});
@@ -124,7 +124,7 @@ TEST(PluginDecisionMaker, FullstateRequestedWithoutFullstateIsReportedAtFirstCyc
   Fixture f;
   PluginRegistry reg = registry();
   std::ostringstream log;
-  PluginDecisionMaker dm(reg, f.role("[kick]\nplugin = \"chain\"\nworld = \"fullstate\"\n"), 9, &log);
+  PluginDecisionMaker dm(reg, f.role("[kick]\nplugin = \"strict_params\"\nworld = \"fullstate\"\n"), 9, &log);
   const auto s = Scenario{}.self(9, {0, 0}).ball({0.5, 0});
   CommandSet out;
   dm.decide({s.state(), nullptr, 50.0}, out);
@@ -178,7 +178,7 @@ TEST(PluginDecisionMaker, KickObserverSeesPluginDecisionsNotFallbacks) {
   Fixture f;
   PluginRegistry reg = registry();
   RecordingObserver obs;
-  PluginDecisionMaker good(reg, f.role("[kick]\nplugin = \"chain\"\n"), 7, nullptr);
+  PluginDecisionMaker good(reg, f.role("[kick]\nplugin = \"strict_params\"\n"), 7, nullptr);
   good.set_kick_observer(&obs);
   const auto kickable = Scenario{}.time(42).self(7, {0, 0}).ball({0.5, 0});
   CommandSet out;
