@@ -21,8 +21,11 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 # Warnings for our own targets (never for third-party code).
 add_library(fullback_warnings INTERFACE)
+# GCC 12's -Wrestrict misfires on `"literal" + std::string(...)` at -O3 (GCC bug 105329): it
+# stays a warning, not an error.
 target_compile_options(fullback_warnings INTERFACE -Wall -Wextra -Wimplicit-fallthrough
-  $<$<BOOL:${FULLBACK_WERROR}>:-Werror>)
+  $<$<BOOL:${FULLBACK_WERROR}>:-Werror>
+  $<$<AND:$<BOOL:${FULLBACK_WERROR}>,$<CXX_COMPILER_ID:GNU>>:-Wno-error=restrict>)
 
 if(FULLBACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
