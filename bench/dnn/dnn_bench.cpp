@@ -27,9 +27,10 @@ Network random_net(std::vector<std::size_t> sizes, unsigned seed) {
   return Network(std::move(layers));
 }
 
-const Network& net(int which) {
-  static const Network n290 = load_model(FULLBACK_DNN_DATA "/unum_290x256x128x64x11.txt").net;
-  static const Network n849 = [] {
+// The nets are loaded once; each benchmark sets the kernel it times.
+Network& net(int which) {
+  static Network n290 = load_model(FULLBACK_DNN_DATA "/unum_290x256x128x64x11.txt").net;
+  static Network n849 = [] {
     if (const char* f = std::getenv("FULLBACK_DNN_BENCH_849")) return load_model(f).net;
     return random_net({849, 512, 256, 128, 3}, 7);
   }();
@@ -40,7 +41,7 @@ void BM_Forward(benchmark::State& state) {
   const int which = static_cast<int>(state.range(0));
   const auto kernel = static_cast<Kernel>(state.range(1));
   const auto batch = static_cast<std::size_t>(state.range(2));
-  Network n = net(which);
+  Network& n = net(which);
   if (!n.set_kernel(kernel)) {
     state.SkipWithError("kernel not supported by this CPU");
     return;
