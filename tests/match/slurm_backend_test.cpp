@@ -7,11 +7,17 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include <chrono>
+#include <csignal>
+#include <thread>
+
 #include <netinet/in.h>
+#include <pthread.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -251,7 +257,7 @@ struct FakeCluster {
     SlurmOptions& s = cfg.backend.slurm;
     s.sbatch = FAKE_SBATCH;
     s.squeue = FAKE_SQUEUE;
-    s.scancel = "true";
+    s.scancel = FAKE_SCANCEL;
     s.task_binary = FULLBACK_MATCH_TASK;
     s.poll_seconds = 0.1;
     s.partition = "fast";
@@ -259,12 +265,14 @@ struct FakeCluster {
     s.cpus_per_task = 2;
   }
   ~FakeCluster() {
-    for (const char* v : {"FAKE_SLURM_DIR", "FAKE_SLURM_LOSE", "FAKE_SLURM_LOSE_ONCE", "FAKE_SLURM_REFUSE"})
+    for (const char* v :
+         {"FAKE_SLURM_DIR", "FAKE_SLURM_LOSE", "FAKE_SLURM_LOSE_ONCE", "FAKE_SLURM_REFUSE", "FAKE_SLURM_HOLD"})
       ::unsetenv(v);
     fs::remove_all(root);
   }
-  std::string sbatch_log() const {
-    std::ifstream in(root / "state" / "sbatch.log");
+  std::string sbatch_log() const { return state_file("sbatch.log"); }
+  std::string state_file(const char* name) const {
+    std::ifstream in(root / "state" / name);
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
@@ -275,7 +283,8 @@ struct FakeCluster {
     for (const auto& e : fs::directory_iterator(fs::path(cfg.out_dir) / "slurm")) {
       if (e.path().extension() != ".list") continue;
       std::ifstream in(e.path());
-      for (int i = 0; in >> i;) ++n[i];
+      std::string line;
+      while (std::getline(in, line)) ++n[std::stoi(line.substr(line.find(' ') + 1))];  // "ITEM INDEX SPEC"
     }
     return n;
   }
@@ -365,6 +374,61 @@ TEST(SlurmBackend, ARefusedSubmissionMakesEveryMatchInvalidWithSbatchsMessage) {
               std::string::npos)
         << r.invalid_reason;
   }
+}
+
+TEST(SlurmBackend, ABatchPlaysMatchesOfSeveralSeriesInOneArray) {
+  FakeCluster c("batch");
+  MatchBatch batch;
+  RunnerConfig a = c.cfg, b = c.cfg;
+  a.out_dir = (c.root / "arm_a").string();
+  a.matches = 2;
+  b.out_dir = (c.root / "arm_b").string();
+  b.matches = 1;
+  b.alternate_sides = false;
+  batch.series = {a, b};
+  batch.matches = {{0, 0}, {1, 0}, {0, 1}};
+  batch.work_dir = c.root / "work";
+  std::vector<std::size_t> finished;
+  const auto results = run_slurm_batch(c.cfg.backend.slurm, batch, [&](std::size_t item, const MatchResult& r) {
+    finished.push_back(item);
+    EXPECT_EQ(r.index, batch.matches[item].index);
+  });
+  ASSERT_EQ(results.size(), 3u);
+  EXPECT_EQ(c.submissions(), 1);
+  std::sort(finished.begin(), finished.end());
+  EXPECT_EQ(finished, (std::vector<std::size_t>{0, 1, 2}));
+  EXPECT_EQ(results[0].index, 0);
+  EXPECT_EQ(results[1].index, 0);
+  EXPECT_EQ(results[2].index, 1);
+  for (const MatchResult& r : results) EXPECT_TRUE(r.valid) << r.invalid_reason;
+  EXPECT_TRUE(results[2].under_test_on_right);  // series a alternates: its match 1 is on the right
+  EXPECT_TRUE(fs::exists(c.root / "arm_a" / "match_0" / "result.toml"));
+  EXPECT_TRUE(fs::exists(c.root / "arm_a" / "match_1" / "result.toml"));
+  EXPECT_TRUE(fs::exists(c.root / "arm_b" / "match_0" / "result.toml"));
+  EXPECT_TRUE(fs::exists(c.root / "work" / "logs" / "match_2.log"));
+}
+
+TEST(SlurmBackend, AnInterruptCancelsTheJobsAndReportsWhatFinished) {
+  FakeCluster c("interrupt");
+  ::setenv("FAKE_SLURM_HOLD", "1", 1);  // the tasks wait in the queue for ever
+  c.cfg.matches = 3;
+  const pthread_t runner = ::pthread_self();
+  std::thread ctrl_c([runner] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ::pthread_kill(runner, SIGINT);
+  });
+  const auto results = run_series(c.cfg, nullptr);
+  ctrl_c.join();
+  ASSERT_EQ(results.size(), 3u);
+  for (const MatchResult& r : results) {
+    EXPECT_FALSE(r.valid);
+    EXPECT_EQ(r.invalid_reason, "series interrupted before its task finished");
+  }
+  EXPECT_EQ(c.state_file("scancel.log"), "1\n");  // the one job it submitted
+  // The signal was the runner's to take: this process is still here, its mask as before.
+  sigset_t now;
+  ::pthread_sigmask(SIG_SETMASK, nullptr, &now);
+  EXPECT_FALSE(sigismember(&now, SIGINT));
 }
 
 TEST(SlurmBackend, AMissingTaskBinaryIsNamedBeforeAnythingIsSubmitted) {
