@@ -5,6 +5,7 @@ target_compile_definitions(match_test PRIVATE FAKE_SERVER="${CMAKE_CURRENT_SOURC
                            FULLBACK_MATCH_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/match"
                            FAKE_SBATCH="${CMAKE_CURRENT_SOURCE_DIR}/fake_sbatch.sh"
                            FAKE_SQUEUE="${CMAKE_CURRENT_SOURCE_DIR}/fake_squeue.sh"
+                           FAKE_SCANCEL="${CMAKE_CURRENT_SOURCE_DIR}/fake_scancel.sh"
                            FULLBACK_MATCH_TASK="$<TARGET_FILE:fullback-match-task>")
 add_dependencies(match_test fullback-match-task)
 gtest_discover_tests(match_test)
@@ -23,3 +24,8 @@ add_test(NAME slurm_series
                  $<TARGET_FILE_DIR:fullback-match> $<TARGET_FILE:fullback-sim>)
 set_tests_properties(slurm_series PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900
                      RESOURCE_LOCK fullback_match)
+# Under the sanitizers it would only play the same matches slower: the backend's logic is in
+# match_test (fake sbatch/squeue), which runs there.
+if(FULLBACK_SANITIZE)
+  set_tests_properties(slurm_series PROPERTIES DISABLED TRUE)
+endif()
