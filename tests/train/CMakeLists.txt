@@ -22,3 +22,11 @@ set_tests_properties(train_quick_collect PROPERTIES LABELS python FIXTURES_SETUP
 add_test(NAME train_quick
   COMMAND sh -c "rm -rf '${quick}/out' && OMP_NUM_THREADS=2 '${PROJECT_SOURCE_DIR}/scripts/train.sh' '${quick}/data' '${quick}/out' --quick && PYTHONPATH='${train_dir}' '${FULLBACK_PYTHON3}' -m fullback_train.check '${quick}/out'")
 set_tests_properties(train_quick PROPERTIES LABELS python FIXTURES_REQUIRED train_quick_data FIXTURES_SETUP train_quick_out TIMEOUT 600)
+
+# Parity: the C++ predictor's runtime (fullback-plugin eval-dnn) on the quick run's exported
+# Unum_FK net against PyTorch, 1,000 rows, 1e-5; the C++ tool reads the same schema, sorting, world.
+add_test(NAME train_parity
+  COMMAND ${FULLBACK_PYTHON3} -m fullback_train.parity ${quick}/out/runs/wm-unum_fk ${quick}/data
+          --plugin-tool $<TARGET_FILE:fullback-plugin> --rows 1000 --tol 1e-5
+  WORKING_DIRECTORY ${train_dir})
+set_tests_properties(train_parity PROPERTIES LABELS python FIXTURES_REQUIRED "train_quick_data;train_quick_out" TIMEOUT 120)

@@ -3,7 +3,8 @@ the run's model.txt, against PyTorch on the run's own trained net, for N input r
 dataset in the run's sorting (filled up with column-shuffled rows when the dataset is small).
 
     python3 -m fullback_train.parity RUN_DIR DATA --plugin-tool build/bin/fullback-plugin
-Exit 0 when every output agrees within --tol (|cpp - torch| <= tol * max(1, |torch|)), and the
+Exit 0 when every class probability agrees within --tol and every regression output within
+--reg-tol (relative), and the
 file's schema, sorting and world as the C++ tool reads them are the run's."""
 import argparse
 import json
@@ -51,7 +52,10 @@ def main(argv=None):
     p.add_argument("data", help="the dataset it was trained on")
     p.add_argument("--plugin-tool", required=True, help="the fullback-plugin binary (eval-dnn, info)")
     p.add_argument("--rows", type=int, default=1000)
-    p.add_argument("--tol", type=float, default=1e-5)
+    p.add_argument("--tol", type=float, default=1e-5, help="class probabilities: |cpp - torch| <= tol")
+    p.add_argument("--reg-tol", type=float, default=1e-4,
+                   help="regression outputs (metres, m/cycle, cos/sin): |cpp - torch| <= reg-tol * max(1, |torch|); "
+                        "float32 sums of ~1,000 inputs scaled to metres do not hold 1e-5")
     args = p.parse_args(argv)
     from .source import DatasetSource
 
@@ -85,13 +89,17 @@ def main(argv=None):
         print(f"parity: eval-dnn printed {got.shape}, PyTorch has {expected.shape}", file=sys.stderr)
         return 1
     err = np.abs(got - expected) / np.maximum(1.0, np.abs(expected))
+    limit = np.zeros(expected.shape[1])
+    for h in trained.heads:
+        limit[h.offset:h.offset + h.size] = args.tol if h.kind == "class" else args.reg_tol
     worst = np.unravel_index(np.argmax(err), err.shape)
     same_class = all((got[:, h.offset:h.offset + h.size].argmax(1) == expected[:, h.offset:h.offset + h.size].argmax(1)).all()
                      for h in trained.heads if h.kind == "class")
     print(f"parity: {len(x)} rows x {expected.shape[1]} outputs, sorting {result['sorting']}, world {result['world']}: "
-          f"max error {err.max():.3g} (row {worst[0]}, output {worst[1]}), tolerance {args.tol:g}; "
+          f"max error {err.max():.3g} (row {worst[0]}, output {worst[1]}); class outputs {err[:, limit == args.tol].max():.3g} "
+          f"(tolerance {args.tol:g}), regression outputs {err[:, limit != args.tol].max():.3g} (tolerance {args.reg_tol:g}); "
           f"same predicted classes: {same_class}")
-    return 0 if err.max() <= args.tol else 1
+    return 0 if (err <= limit).all() else 1
 
 
 if __name__ == "__main__":
