@@ -172,6 +172,47 @@ struct PlayerSession::Impl {
               params.server.simulator_step);
   }
 
+  // A new cycle: the world model dead-reckons, timing and the command tracker check the cycle.
+  void on_sense_body(const protocol::SenseBodyMessage& sb, double t) {
+    stopped = sb.time == last_time ? stopped + 1 : 0;
+    last_time = sb.time;
+    log.set_time(sb.time, stopped);
+    const int missed_before = timing.missed();
+    wm.update_sense_body(sb, sent_since_sense);
+    sent_since_sense.clear();
+    timing.on_sense_body(sb.time, sb.view_width, t);
+    if (timing.missed() > missed_before) {
+      // The gap tells a server burst (two steps back to back) from a stall on our side.
+      log.write(LogLevel::Warn, "timing", "missed %d cycle(s): the previous sense_body came %.1f ms before",
+                timing.missed() - missed_before, t - last_sense_at);
+      if (shows(LogLevel::Info)) console(LogLevel::Info, "%s", "missed a cycle before " + std::to_string(sb.time));
+    }
+    if (const int lost = tracker.on_sense_body(counts_of(sb)); lost > 0) {
+      log.write(LogLevel::Warn, "command", "%d command(s) lost (server counters behind)", lost);
+      if (shows(LogLevel::Info))
+        console(LogLevel::Info, "%s", std::to_string(lost) + " command(s) lost at " + std::to_string(sb.time));
+    }
+    last_sense_at = t;
+    frozen = sb.tackle_expires > 0 || sb.foul_charged > 0;
+    arm_movable = sb.arm_movable;
+    const std::string_view width = view_width_name(sb.view_width);  // no allocation per cycle
+    log.write(LogLevel::Debug, "sense", "sense_body width=%.*s see_expected=%d deadline=%+.1fms",
+              static_cast<int>(width.size()), width.data(), timing.see_expected() ? 1 : 0,
+              timing.deadline_ms() ? *timing.deadline_ms() - t : -1.0);
+  }
+
+  void on_think(double t) {
+    if (!synch) {
+      // Only a synch-mode server sends (think); after a reconnect no server_param told us.
+      synch = true;
+      timing.set_synch_mode(true);
+      tracker.set_strict(true);
+      log.write(LogLevel::Info, "system", "(think) received: synch mode");
+    }
+    if (timing.on_think(t)) pending = DecisionTrigger::Think;
+    else send("(done)");  // every think needs its done, even a repeated one
+  }
+
   void handle(std::string_view msg, double t) {
     using protocol::MessageType;
     const MessageType type = decoder.decode(msg);
@@ -191,35 +232,9 @@ struct PlayerSession::Impl {
         }
         break;
       }
-      case MessageType::SenseBody: {
-        const auto& sb = decoder.sense_body();
-        stopped = sb.time == last_time ? stopped + 1 : 0;
-        last_time = sb.time;
-        log.set_time(sb.time, stopped);
-        const int missed_before = timing.missed();
-        wm.update_sense_body(sb, sent_since_sense);
-        sent_since_sense.clear();
-        timing.on_sense_body(sb.time, sb.view_width, t);
-        if (timing.missed() > missed_before) {
-          // The gap tells a server burst (two steps back to back) from a stall on our side.
-          log.write(LogLevel::Warn, "timing", "missed %d cycle(s): the previous sense_body came %.1f ms before",
-                    timing.missed() - missed_before, t - last_sense_at);
-          if (shows(LogLevel::Info)) console(LogLevel::Info, "%s", "missed a cycle before " + std::to_string(sb.time));
-        }
-        if (const int lost = tracker.on_sense_body(counts_of(sb)); lost > 0) {
-          log.write(LogLevel::Warn, "command", "%d command(s) lost (server counters behind)", lost);
-          if (shows(LogLevel::Info))
-            console(LogLevel::Info, "%s", std::to_string(lost) + " command(s) lost at " + std::to_string(sb.time));
-        }
-        last_sense_at = t;
-        frozen = sb.tackle_expires > 0 || sb.foul_charged > 0;
-        arm_movable = sb.arm_movable;
-        const std::string_view width = view_width_name(sb.view_width);  // no allocation per cycle
-        log.write(LogLevel::Debug, "sense", "sense_body width=%.*s see_expected=%d deadline=%+.1fms",
-                  static_cast<int>(width.size()), width.data(), timing.see_expected() ? 1 : 0,
-                  timing.deadline_ms() ? *timing.deadline_ms() - t : -1.0);
+      case MessageType::SenseBody:
+        on_sense_body(decoder.sense_body(), t);
         break;
-      }
       case MessageType::See:
         wm.update_see(decoder.see());
         if (timing.on_see(decoder.see().time, t)) pending = DecisionTrigger::See;
@@ -243,15 +258,7 @@ struct PlayerSession::Impl {
         wm.update_change_player_type(decoder.change_player_type());
         break;
       case MessageType::Think:
-        if (!synch) {
-          // Only a synch-mode server sends (think); after a reconnect no server_param told us.
-          synch = true;
-          timing.set_synch_mode(true);
-          tracker.set_strict(true);
-          log.write(LogLevel::Info, "system", "(think) received: synch mode");
-        }
-        if (timing.on_think(t)) pending = DecisionTrigger::Think;
-        else send("(done)");  // every think needs its done, even a repeated one
+        on_think(t);
         break;
       case MessageType::Error:
         ++summary.errors;
