@@ -5,22 +5,15 @@
 #include <fullback/agent/builtin_behaviour.h>
 #include <fullback/agent/player_session.h>
 #include <fullback/test/counting_new.h>
+#include <fullback/test/excerpt_session.h>
 
-#include <poll.h>
-
-#include <fstream>
-#include <future>
 #include <string>
 #include <vector>
 
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/udp.hpp>
 #include <gtest/gtest.h>
 
 namespace {
 
-namespace asio = boost::asio;
-using udp = asio::ip::udp;
 using namespace fullback;
 using namespace fullback::agent;
 
@@ -40,52 +33,21 @@ class CountingBehaviour final : public DecisionMaker {
 }  // namespace
 
 TEST(Allocation, WarmCyclesAllocateNothing) {
-  std::vector<std::string> lines;
-  {
-    std::ifstream in(std::string(FULLBACK_AGENT_TEST_DATA) + "/synch_l10_excerpt.txt");
-    for (std::string l; std::getline(in, l);)
-      if (!l.empty()) lines.push_back(l);
-  }
+  const auto lines = fullback::test::read_excerpt(std::string(FULLBACK_AGENT_TEST_DATA) + "/synch_l10_excerpt.txt");
   ASSERT_GT(lines.size(), 40u);
-  asio::io_context io;
-  udp::socket init(io, udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
-  udp::socket game(io, udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
-  auto recv = [](udp::socket& s, udp::endpoint& from) -> bool {
-    pollfd p{s.native_handle(), POLLIN, 0};
-    if (::poll(&p, 1, 3000) <= 0) return false;
-    char buf[8192];
-    s.receive_from(asio::buffer(buf), from);
-    return true;
-  };
-  auto send = [&game](const std::string& t, const udp::endpoint& to) { game.send_to(asio::buffer(t.c_str(), t.size() + 1), to); };
-
   PlayerOptions o;
-  o.port = init.local_endpoint().port();
   o.team = "HeliosL";
   o.log_level = LogLevel::Error;
   CountingBehaviour dm;
   dm.counts.reserve(1000);
   testing::internal::CaptureStdout();
-  PlayerSession session(o, dm);
-  auto code = std::async(std::launch::async, [&session] { return session.run(); });
-
-  udp::endpoint client;
-  ASSERT_TRUE(recv(init, client));
-  // Play the excerpt three times (the same cycles again: the loop cannot tell), so the
-  // second and third rounds run warm.
-  for (int round = 0; round < 3; ++round) {
-    std::size_t i = round == 0 ? 0 : 24;  // after the first round skip init and parameters
-    for (; i < lines.size(); ++i) {
-      send(lines[i], client);
-      if (lines[i] == "(think)") {
-        ASSERT_TRUE(recv(game, client));
-      }
-    }
-  }
-  send("(hear 99 referee time_over)", client);
-  ASSERT_TRUE(recv(game, client));
-  EXPECT_EQ(code.get(), kExitOk);
+  // Play the excerpt three times (the same cycles again: the loop cannot tell), so the second
+  // and third rounds run warm; after the first round skip init and parameters (line 24 on).
+  const fullback::test::ExcerptRun run = fullback::test::play_excerpt(lines, 24, 3, o, dm);
   testing::internal::GetCapturedStdout();
+  ASSERT_TRUE(run.connected);
+  EXPECT_TRUE(run.every_think_answered);
+  EXPECT_EQ(run.exit_code, kExitOk);
 
   const std::size_t n = dm.counts.size();
   ASSERT_GT(n, 40u);
