@@ -2,8 +2,11 @@
 // documented defaults and is overridden by the role's own keys.
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <variant>
 
 #include "chain_test_util.h"
 
@@ -11,6 +14,24 @@ namespace {
 
 using namespace fullback;
 using chain_test::plugin;
+
+// A TOML value as text (floats keep a '.', so they read back as floats).
+std::string toml_text(const ParamValueData& d) {
+  auto real = [](double x) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, x);
+    std::string t(buf, r.ptr);
+    if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
+    return t;
+  };
+  if (const bool* b = std::get_if<bool>(&d)) return *b ? "true" : "false";
+  if (const std::int64_t* i = std::get_if<std::int64_t>(&d)) return std::to_string(*i);
+  if (const double* x = std::get_if<double>(&d)) return real(*x);
+  if (const std::string* str = std::get_if<std::string>(&d)) return "\"" + *str + "\"";
+  std::string t = "[";
+  for (double x : std::get<std::vector<double>>(d)) t += (t.size() > 1 ? ", " : "") + real(x);
+  return t + "]";
+}
 
 std::string create_error(std::string_view toml) {
   const auto params = testkit::params_for(plugin(), toml, "roles/back.toml");
@@ -68,6 +89,42 @@ TEST(ChainParams, ShippedParamsFileHoldsTheDocumentedDefaults) {
     if (std::string_view(spec.name) == "params_file") continue;
     EXPECT_TRUE(file.has(spec.name)) << spec.name << " missing from chain.toml";
   }
+}
+
+// One default per key, written three times (ChainConfig's initialisers, from_params' fallbacks,
+// the documented kChainParamSpecs) plus chain.toml: they agree for every key.
+TEST(ChainParams, EveryKeysDefaultAgreesInTheStructTheReaderTheDocsAndTheFile) {
+  using kick_chain::ChainConfig;
+  const ChainConfig read_empty = ChainConfig::from_params(testkit::params_for(plugin(), ""));
+  ChainConfig initialised;  // the sample lists have no initialisers: their defaults live in from_params only
+  for (auto list : {&ChainConfig::pass_end_speeds, &ChainConfig::lead_dists, &ChainConfig::lead_angles,
+                    &ChainConfig::through_dists, &ChainConfig::dribble_dists, &ChainConfig::dribble_angles}) {
+    EXPECT_GT((read_empty.*list).n, 0);
+    initialised.*list = read_empty.*list;
+  }
+  EXPECT_TRUE(read_empty == initialised) << "from_params' fallbacks differ from ChainConfig's initialisers";
+  std::ifstream in(FULLBACK_KICK_CHAIN_TOML);
+  std::stringstream text;
+  text << in.rdbuf();
+  const Params file = Params::from_toml(text.str(), FULLBACK_KICK_CHAIN_TOML);
+  int checked = 0;
+  for (const ParamSpec& spec : kick_chain::kChainParamSpecs) {
+    const std::string key(spec.name);
+    if (key == "params_file") continue;
+    // The documented default, read as the role's value, changes nothing.
+    const std::string documented = key + " = " + std::string(spec.default_text);
+    EXPECT_TRUE(ChainConfig::from_params(testkit::params_for(plugin(), documented)) == read_empty)
+        << key << ": the documented default " << spec.default_text << " is not the built-in one";
+    // The file's value, read alone, changes nothing either.
+    ASSERT_TRUE(file.has(key)) << key << " missing from chain.toml";
+    const ParamValue* v = file.find(key);
+    ASSERT_NE(v, nullptr);
+    const std::string from_file = key + " = " + toml_text(v->data);
+    EXPECT_TRUE(ChainConfig::from_params(testkit::params_for(plugin(), from_file)) == read_empty)
+        << key << ": chain.toml says " << toml_text(v->data) << ", the built-in default differs";
+    ++checked;
+  }
+  EXPECT_EQ(checked + 1, static_cast<int>(kick_chain::kChainParamSpecs.size()));
 }
 
 TEST(ChainParams, RoleKeysOverrideTheParamsFileAndFileTyposAreErrors) {

@@ -18,6 +18,7 @@ struct Samples {
   int n = 0;
   const double* begin() const { return v.data(); }
   const double* end() const { return v.data() + n; }
+  bool operator==(const Samples&) const = default;
 };
 
 struct EvalWeights {
@@ -33,6 +34,7 @@ struct EvalWeights {
   double time = 0.2;               ///< per cycle the chain takes
   double out_of_pitch = -1000.0;   ///< terminal: the ball leaves the pitch
   double own_goal = -10000.0;      ///< terminal: the ball ends in our goal area
+  bool operator==(const EvalWeights&) const = default;
 };
 
 struct ChainConfig {
@@ -92,6 +94,7 @@ struct ChainConfig {
   /// Reads and validates every key (throws ParamError naming file:line:col). When `params_file`
   /// is set, that flat TOML file gives the base values and the role's own keys override them.
   static ChainConfig from_params(const Params& p);
+  bool operator==(const ChainConfig&) const = default;
 };
 
 /// The documented parameter list (for `fullback-plugin info` and the unknown-key message).
