@@ -69,7 +69,7 @@ TEST(RunSeries, PlaysMatchesInParallelAndMapsSides) {
   // Teams that never finish: the runner must stop them (each says so in its log when it is).
   cfg.left_cmd = "trap 'echo stopped; exit 0' TERM; sleep 60 & wait";
   cfg.right_cmd = cfg.left_cmd;
-  cfg.team_exit_grace_seconds = 0.2;
+  cfg.team_exit_grace_seconds = 1.0;  // time for the shells to set their trap on a loaded machine
   cfg.matches = 4;
   cfg.jobs = 2;
   cfg.base_port = 29100;
