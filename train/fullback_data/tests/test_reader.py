@@ -135,6 +135,22 @@ class Reader(unittest.TestCase):
         with self.assertRaisesRegex(fd.SchemaError, "missing"):
             fd.open_dataset(self.dir)
 
+    def test_command_line_summary(self):
+        import contextlib
+        import io
+        from fullback_data.__main__ import main
+        self.write("A-m1-l-5.npy", [self.row(1, 5, {5: (0.0, 0.0)}), self.row(2, 5, {5: (0.0, 0.0)})])
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            self.assertEqual(main([self.dir]), 0)
+        self.assertIn("2 rows in 1 files", out.getvalue())
+        self.assertIn("category: pass 100.0%", out.getvalue())
+        self.assertIn("tm.m_unum", out.getvalue())
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            self.assertEqual(main([os.path.join(self.dir, "nothing")]), 1)
+        self.assertIn("missing", err.getvalue())
+
     def test_unknown_sorting_is_an_error(self):
         self.write("A-m1-l-5.npy", [self.row(1, 5, {5: (0.0, 0.0)})])
         ds = fd.open_dataset(self.dir)
