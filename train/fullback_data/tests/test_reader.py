@@ -18,12 +18,13 @@ def tiny_schema():
     cols = [{"name": "meta.match", "feature": "match", "section": "meta", "shift": 0, "scale": 1},
             {"name": "meta.cycle", "feature": "cycle", "section": "meta", "shift": 0, "scale": 1}]
     feats = [{"name": "ball_x", "feature": "ball_x", "shift": 0, "scale": 0.5},
-             {"name": "m_ball_pos", "feature": "m_ball_pos", "shift": 0, "scale": 1}]
+             {"name": "m_ball_pos", "feature": "m_ball_pos", "shift": 0, "scale": 1, "kind": "mask"}]
     for prefix, extra in (("tm", ["is_kicker"]), ("op", [])):
         for s in range(11):
             for f in ["m_present", "unum", "m_unum", "x", "y"] + extra:
                 feats.append({"name": f"{prefix}{s + 1}.{f}", "feature": f, "shift": 1.0 if f == "x" else 0.0,
-                              "scale": 2.0 if f == "x" else 1.0})
+                              "scale": 2.0 if f == "x" else 1.0, "kind": "mask" if f.startswith("m_") else "value",
+                              "team": "ours" if prefix == "tm" else "theirs", "slot": s})
     labels = [{"name": "label.category", "feature": "category", "section": "label", "shift": 0, "scale": 1},
               {"name": "label.target_unum", "feature": "target_unum", "section": "label", "shift": 0, "scale": 1}]
     for c in feats:
