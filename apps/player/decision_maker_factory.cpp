@@ -29,7 +29,9 @@ std::unique_ptr<dataset::DatasetWriter> make_dataset_writer(const agent::PlayerO
     for (host::Slot slot : {host::Slot::Move, host::Slot::Kick, host::Slot::View}) {
       const auto& sc = r.slot(slot);
       const bool full = sc && sc->world == WorldSource::Fullstate;
-      s += (s.empty() ? "" : " ") + std::string(host::slot_name(slot)) + "=" + (full ? "fullstate" : "noisy");
+      // Appends, not "literal" + std::string: GCC 12's -Wrestrict misfires on the latter.
+      if (!s.empty()) s.append(" ");
+      s.append(host::slot_name(slot)).append("=").append(full ? "fullstate" : "noisy");
     }
     w.slot_worlds[p.unum] = s;
   }

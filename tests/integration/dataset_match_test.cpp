@@ -131,8 +131,9 @@ TEST(DatasetMatch, OneRowPerKickDecisionWithTheChainsLabels) {
     EXPECT_NEAR(r[kRowLabelBegin + kLabelTargetX], t.tx, 0.051);
     EXPECT_NEAR(r[kRowLabelBegin + kLabelTargetY], t.ty, 0.051);
     EXPECT_NEAR(r[kRowLabelBegin + kLabelFirstKickSpeed], t.speed, 0.0051);
-    if (desc == KickDescription::Hold || desc == KickDescription::Dribble)
+    if (desc == KickDescription::Hold || desc == KickDescription::Dribble) {
       EXPECT_EQ(r[kRowLabelBegin + kLabelTargetUnum], r[kMetaUnum]);
+    }
     ++compared;
   });
   EXPECT_EQ(nan_bad, 0) << "NaN only where a mask says missing, never in meta or labels";
