@@ -18,12 +18,13 @@ def tiny_schema():
     cols = [{"name": "meta.match", "feature": "match", "section": "meta", "shift": 0, "scale": 1},
             {"name": "meta.cycle", "feature": "cycle", "section": "meta", "shift": 0, "scale": 1}]
     feats = [{"name": "ball_x", "feature": "ball_x", "shift": 0, "scale": 0.5},
-             {"name": "m_ball_pos", "feature": "m_ball_pos", "shift": 0, "scale": 1}]
+             {"name": "m_ball_pos", "feature": "m_ball_pos", "shift": 0, "scale": 1, "kind": "mask"}]
     for prefix, extra in (("tm", ["is_kicker"]), ("op", [])):
         for s in range(11):
             for f in ["m_present", "unum", "m_unum", "x", "y"] + extra:
                 feats.append({"name": f"{prefix}{s + 1}.{f}", "feature": f, "shift": 1.0 if f == "x" else 0.0,
-                              "scale": 2.0 if f == "x" else 1.0})
+                              "scale": 2.0 if f == "x" else 1.0, "kind": "mask" if f.startswith("m_") else "value",
+                              "team": "ours" if prefix == "tm" else "theirs", "slot": s})
     labels = [{"name": "label.category", "feature": "category", "section": "label", "shift": 0, "scale": 1},
               {"name": "label.target_unum", "feature": "target_unum", "section": "label", "shift": 0, "scale": 1}]
     for c in feats:
@@ -134,6 +135,22 @@ class Reader(unittest.TestCase):
         os.remove(os.path.join(self.dir, "schema.json"))
         with self.assertRaisesRegex(fd.SchemaError, "missing"):
             fd.open_dataset(self.dir)
+
+    def test_command_line_summary(self):
+        import contextlib
+        import io
+        from fullback_data.__main__ import main
+        self.write("A-m1-l-5.npy", [self.row(1, 5, {5: (0.0, 0.0)}), self.row(2, 5, {5: (0.0, 0.0)})])
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            self.assertEqual(main([self.dir]), 0)
+        self.assertIn("2 rows in 1 files", out.getvalue())
+        self.assertIn("category: pass 100.0%", out.getvalue())
+        self.assertIn("tm.m_unum", out.getvalue())
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            self.assertEqual(main([os.path.join(self.dir, "nothing")]), 1)
+        self.assertIn("missing", err.getvalue())
 
     def test_unknown_sorting_is_an_error(self):
         self.write("A-m1-l-5.npy", [self.row(1, 5, {5: (0.0, 0.0)})])
