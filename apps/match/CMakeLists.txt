@@ -1,9 +1,4 @@
-add_library(fullback_match STATIC src/match_stats.cpp src/match_report.cpp src/match_runner.cpp src/rcg_reader.cpp
-            src/shot_counter.cpp src/backend_options.cpp src/local_backend.cpp src/slurm_backend.cpp
-            src/series_spec.cpp src/free_ports.cpp)
-target_include_directories(fullback_match PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fullback_match PUBLIC Threads::Threads PRIVATE fullback_warnings tomlplusplus::tomlplusplus)
-
+# fullback-match: the series runner's command line over core/match (and core/replay for --replay).
 add_executable(fullback-match src/main.cpp)
 target_compile_definitions(fullback-match PRIVATE FULLBACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(fullback-match PRIVATE fullback_match fullback_replay fullback_warnings)
