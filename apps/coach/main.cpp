@@ -16,7 +16,7 @@
 #include <fullback/coach/coach_options.h>
 #include <fullback/coach/coach_settings.h>
 #include <fullback/coach/online_coach.h>
-#include <fullback/plugin_host/team_config.h>
+#include <fullback/team_config/team_config.h>
 #include <fullback/protocol/decoder.h>
 #include <fullback/protocol/encoder.h>
 

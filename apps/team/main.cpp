@@ -23,7 +23,7 @@
 #include <thread>
 #include <vector>
 
-#include <fullback/plugin_host/team_config.h>
+#include <fullback/team_config/team_config.h>
 
 namespace {
 

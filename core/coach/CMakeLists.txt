@@ -10,4 +10,4 @@ add_library(fullback_coach STATIC
 )
 add_library(Fullback::coach ALIAS fullback_coach)
 target_include_directories(fullback_coach PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fullback_coach PUBLIC fullback_sdk fullback_protocol fullback_plugin_host PRIVATE fullback_warnings)
+target_link_libraries(fullback_coach PUBLIC fullback_sdk fullback_protocol fullback_team_config PRIVATE fullback_warnings)

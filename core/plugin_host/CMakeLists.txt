@@ -1,9 +1,8 @@
-# fullback_plugin_host: loads plugin .so files (Boost.DLL, in one source file), reads team and
-# role TOML files, and runs a role's plugins as the player's DecisionMaker.
+# fullback_plugin_host: loads plugin .so files (Boost.DLL, in one source file) and runs the
+# plugins a role of the team file (core/team_config) names as the player's DecisionMaker.
 add_library(fullback_plugin_host STATIC
   src/load_error.cpp
   src/plugin_registry.cpp
-  src/team_config.cpp
   src/plugin_decision_maker.cpp
   src/team_decision_maker.cpp
 )
@@ -13,8 +12,8 @@ target_include_directories(fullback_plugin_host PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 # plugin host, its tests and the tools stay free of the protocol, world and session code.
 target_include_directories(fullback_plugin_host PUBLIC ${PROJECT_SOURCE_DIR}/core/agent/include)
 target_link_libraries(fullback_plugin_host
-  PUBLIC fullback_sdk
-  PRIVATE fullback_warnings Boost::headers tomlplusplus::tomlplusplus)
+  PUBLIC fullback_sdk fullback_team_config
+  PRIVATE fullback_warnings Boost::headers)
 # BOOST_DLL_USE_STD_FS: Boost.DLL takes std::filesystem paths instead of boost::filesystem, so
 # nothing from Boost needs linking (Boost.DLL is header-only then).
 target_compile_definitions(fullback_plugin_host PRIVATE

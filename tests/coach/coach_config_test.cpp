@@ -8,7 +8,7 @@
 
 #include <fullback/coach/coach_options.h>
 #include <fullback/coach/coach_settings.h>
-#include <fullback/plugin_host/team_config.h>
+#include <fullback/team_config/team_config.h>
 
 namespace fullback::coach {
 namespace {

@@ -22,7 +22,7 @@
 
 #include <fullback/coach/coach_settings.h>
 #include <fullback/coach/type_choice.h>
-#include <fullback/plugin_host/team_config.h>
+#include <fullback/team_config/team_config.h>
 #include <fullback/protocol/decoder.h>
 #include <fullback/sim/server/server.h>
 #include <fullback/world/world_model.h>

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include <fullback/plugin_host/team_config.h>
+#include <fullback/team_config/team_config.h>
 
 #include "match_harness.h"
 

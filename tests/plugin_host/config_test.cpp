@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fullback/plugin_host/plugin_decision_maker.h>
-#include <fullback/plugin_host/team_config.h>
+#include <fullback/team_config/team_config.h>
 
 #include "temp_dir.h"
 

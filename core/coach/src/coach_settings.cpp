@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include <fullback/plugin_host/team_config.h>
+#include <fullback/team_config/team_config.h>
 
 namespace fullback::coach {
 

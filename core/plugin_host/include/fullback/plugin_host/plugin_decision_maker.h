@@ -15,7 +15,7 @@
 #include <fullback/agent/decision_maker.h>
 #include <fullback/plugin_host/kick_observer.h>
 #include <fullback/plugin_host/plugin_registry.h>
-#include <fullback/plugin_host/team_config.h>
+#include <fullback/team_config/team_config.h>
 
 namespace fullback::host {
 

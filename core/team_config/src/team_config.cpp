@@ -1,4 +1,4 @@
-#include <fullback/plugin_host/team_config.h>
+#include <fullback/team_config/team_config.h>
 
 #include <algorithm>
 #include <set>

@@ -2,7 +2,8 @@
 // Team and role configuration, read from TOML. A team file names the team, the server, the
 // eleven players and their roles, where plugins are found and how to log. A role says which
 // plugin fills each slot (move, kick, view), with its parameter table and the world it decides
-// on, plus named predictors. Every error names file:line:column.
+// on, plus named predictors. Every error names file:line:column. Only reading: loading the
+// plugins a role names is the plugin host's (core/plugin_host), whose namespace this shares.
 #include <filesystem>
 #include <map>
 #include <cstdint>
