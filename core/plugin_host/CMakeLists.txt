@@ -8,11 +8,10 @@ add_library(fullback_plugin_host STATIC
 )
 add_library(Fullback::plugin_host ALIAS fullback_plugin_host)
 target_include_directories(fullback_plugin_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# Only the DecisionMaker contract header of core/agent is needed (not its runtime), so the
-# plugin host, its tests and the tools stay free of the protocol, world and session code.
-target_include_directories(fullback_plugin_host PUBLIC ${PROJECT_SOURCE_DIR}/core/agent/include)
 target_link_libraries(fullback_plugin_host
-  PUBLIC fullback_sdk fullback_team_config
+  # Only core/agent's DecisionMaker contract, not its runtime: the plugin host, its tests and
+  # the tools stay free of the protocol, world and session code.
+  PUBLIC fullback_sdk fullback_team_config fullback_decision_maker
   PRIVATE fullback_warnings Boost::headers)
 # BOOST_DLL_USE_STD_FS: Boost.DLL takes std::filesystem paths instead of boost::filesystem, so
 # nothing from Boost needs linking (Boost.DLL is header-only then).

@@ -18,10 +18,8 @@ target_link_libraries(coach_world_test PRIVATE fullback_world fullback_protocol 
 gtest_discover_tests(coach_world_test DISCOVERY_TIMEOUT 30)
 
 # Runs the fullback-coach binary against the simulator's server in this process.
-if(TARGET fullback-coach AND TARGET fullback_sim_server)
-  add_executable(coach_loopback_test coach_loopback_test.cpp)
-  target_link_libraries(coach_loopback_test PRIVATE fullback_coach fullback_sim_server fullback_world fullback_warnings GTest::gtest_main)
-  target_compile_definitions(coach_loopback_test PRIVATE FULLBACK_COACH_BIN="$<TARGET_FILE:fullback-coach>")
-  add_dependencies(coach_loopback_test fullback-coach)
-  gtest_discover_tests(coach_loopback_test DISCOVERY_TIMEOUT 30)
-endif()
+add_executable(coach_loopback_test coach_loopback_test.cpp)
+target_link_libraries(coach_loopback_test PRIVATE fullback_coach fullback_sim_server fullback_world fullback_warnings GTest::gtest_main)
+target_compile_definitions(coach_loopback_test PRIVATE FULLBACK_COACH_BIN="$<TARGET_FILE:fullback-coach>")
+add_dependencies(coach_loopback_test fullback-coach)
+gtest_discover_tests(coach_loopback_test DISCOVERY_TIMEOUT 30)

@@ -2,14 +2,8 @@
 # records and a resumable run against a fake server.
 add_executable(experiment_test experiment_config_test.cpp arm_statistics_test.cpp kick_contests_test.cpp
                match_record_test.cpp experiment_runner_test.cpp)
-target_include_directories(experiment_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/match)
-target_link_libraries(experiment_test PRIVATE fullback_experiment fullback_warnings GTest::gtest_main)
-target_compile_definitions(experiment_test PRIVATE FAKE_SERVER="${PROJECT_SOURCE_DIR}/tests/match/fake_server.sh"
-                           FULLBACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           FAKE_SBATCH="${PROJECT_SOURCE_DIR}/tests/match/fake_sbatch.sh"
-                           FAKE_SQUEUE="${PROJECT_SOURCE_DIR}/tests/match/fake_squeue.sh"
-                           FAKE_SCANCEL="${PROJECT_SOURCE_DIR}/tests/match/fake_scancel.sh"
-                           FULLBACK_MATCH_TASK="$<TARGET_FILE:fullback-match-task>")
+target_link_libraries(experiment_test PRIVATE fullback_experiment fullback_match_test_fakes fullback_warnings GTest::gtest_main)
+target_compile_definitions(experiment_test PRIVATE FULLBACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(experiment_test fullback-match-task)
 gtest_discover_tests(experiment_test)
 # GCC 12 reports a false -Wrestrict inside std::string's replace when building the test configs at -O2

@@ -49,13 +49,8 @@ target_compile_definitions(integration_match_test PRIVATE
   FULLBACK_TEAMS_DIR="${PROJECT_SOURCE_DIR}/config/teams"
   FULLBACK_INTEGRATION_RUNS_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs"
   FULLBACK_SHIPPED_TEAMS="${team_names}")
-add_dependencies(integration_match_test fullback-sim fullback-team fullback-player ${plugin_modules})
-if(TARGET fullback-coach)  # fullback-team starts it next to the players
-  add_dependencies(integration_match_test fullback-coach)
-  target_compile_definitions(integration_match_test PRIVATE FULLBACK_HAS_COACH=1)
-else()
-  target_compile_definitions(integration_match_test PRIVATE FULLBACK_HAS_COACH=0)
-endif()
+# fullback-team starts fullback-coach next to the players.
+add_dependencies(integration_match_test fullback-sim fullback-team fullback-player fullback-coach ${plugin_modules})
 # One match at a time (22 players each on 2 cores), whatever ctest -j says; each is well under
 # a minute, the timeout is for the sanitizer build on a busy machine.
 gtest_discover_tests(integration_match_test
@@ -73,10 +68,7 @@ target_compile_definitions(integration_dataset_test PRIVATE
   FULLBACK_PLUGIN_DIR="${FULLBACK_PLUGIN_OUTPUT_DIR}"
   FULLBACK_TEAMS_DIR="${PROJECT_SOURCE_DIR}/config/teams"
   FULLBACK_INTEGRATION_RUNS_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
-add_dependencies(integration_dataset_test fullback-sim fullback-team fullback-player ${plugin_modules})
-if(TARGET fullback-coach)
-  add_dependencies(integration_dataset_test fullback-coach)
-endif()
+add_dependencies(integration_dataset_test fullback-sim fullback-team fullback-player fullback-coach ${plugin_modules})
 gtest_discover_tests(integration_dataset_test
   PROPERTIES LABELS integration RESOURCE_LOCK fullback_match TIMEOUT 300
   DISCOVERY_TIMEOUT 60)

@@ -45,7 +45,7 @@ bool wants_fullstate(const fs::path& file) {
 
 /// True when fullback-team starts the online coach for this team file.
 bool runs_coach(const fs::path& file) {
-  return FULLBACK_HAS_COACH && !file.empty() && host::load_team_config(file).coach.enabled;
+  return !file.empty() && host::load_team_config(file).coach.enabled;
 }
 
 /// Lines of the sim's console that end with `tail` and contain `what`.

@@ -1,12 +1,18 @@
-add_executable(match_test match_stats_test.cpp match_report_test.cpp match_runner_test.cpp rcg_reader_test.cpp
-               shot_counter_test.cpp slurm_backend_test.cpp)
-target_link_libraries(match_test PRIVATE fullback_match fullback_warnings GTest::gtest_main)
-target_compile_definitions(match_test PRIVATE FAKE_SERVER="${CMAKE_CURRENT_SOURCE_DIR}/fake_server.sh"
-                           FULLBACK_MATCH_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/match"
+# What the match and experiment tests share: synthetic .rcg text (synthetic_rcg.h), a fake
+# server and fake Slurm commands, and the task program a Slurm array runs.
+add_library(fullback_match_test_fakes INTERFACE)
+target_include_directories(fullback_match_test_fakes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(fullback_match_test_fakes INTERFACE
+                           FAKE_SERVER="${CMAKE_CURRENT_SOURCE_DIR}/fake_server.sh"
                            FAKE_SBATCH="${CMAKE_CURRENT_SOURCE_DIR}/fake_sbatch.sh"
                            FAKE_SQUEUE="${CMAKE_CURRENT_SOURCE_DIR}/fake_squeue.sh"
                            FAKE_SCANCEL="${CMAKE_CURRENT_SOURCE_DIR}/fake_scancel.sh"
                            FULLBACK_MATCH_TASK="$<TARGET_FILE:fullback-match-task>")
+
+add_executable(match_test match_stats_test.cpp match_report_test.cpp match_runner_test.cpp rcg_reader_test.cpp
+               shot_counter_test.cpp slurm_backend_test.cpp)
+target_link_libraries(match_test PRIVATE fullback_match fullback_match_test_fakes fullback_warnings GTest::gtest_main)
+target_compile_definitions(match_test PRIVATE FULLBACK_MATCH_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/match")
 add_dependencies(match_test fullback-match-task)
 gtest_discover_tests(match_test)
 

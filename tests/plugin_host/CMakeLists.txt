@@ -59,7 +59,7 @@ gtest_discover_tests(plugin_host_test)
 
 # The production path (player session + plugin decision maker + the default team's plugins)
 # allocates nothing once warm: its own binary for the counting operator new (not under sanitizers).
-if(FULLBACK_AGENT_HAS_SESSION AND NOT FULLBACK_SANITIZE)
+if(NOT FULLBACK_SANITIZE)
   add_executable(production_alloc_test production_alloc_test.cpp)
   target_link_libraries(production_alloc_test PRIVATE fullback_agent fullback_plugin_host fullback_test_counting_new
                         fullback_warnings GTest::gtest_main)
