@@ -91,12 +91,13 @@ TEST(ChainParams, ShippedParamsFileHoldsTheDocumentedDefaults) {
   }
 }
 
-// One default per key, written three times (ChainConfig's initialisers, from_params' fallbacks,
-// the documented kChainParamSpecs) plus chain.toml: they agree for every key.
+// One default per key, in the parameter table, from which ChainConfig's initialisers,
+// from_params' fallbacks and the documented kChainParamSpecs are made; chain.toml writes it
+// again: they agree for every key.
 TEST(ChainParams, EveryKeysDefaultAgreesInTheStructTheReaderTheDocsAndTheFile) {
   using kick_chain::ChainConfig;
   const ChainConfig read_empty = ChainConfig::from_params(testkit::params_for(plugin(), ""));
-  ChainConfig initialised;  // the sample lists have no initialisers: their defaults live in from_params only
+  ChainConfig initialised;  // the sample lists as read, so that only the rest is compared below
   for (auto list : {&ChainConfig::pass_end_speeds, &ChainConfig::lead_dists, &ChainConfig::lead_angles,
                     &ChainConfig::through_dists, &ChainConfig::dribble_dists, &ChainConfig::dribble_angles}) {
     EXPECT_GT((read_empty.*list).n, 0);

@@ -1,8 +1,13 @@
 #pragma once
 // Every tunable of the chain: search budget, generator gating and sampling, the intercept
-// model and the evaluator weights. Read from the plugin's Params (and an optional params file,
-// config/kick_chain/chain.toml); the defaults below are the documented defaults of that file.
+// model and the evaluator weights, each written once, in the table below: key, type, default,
+// range and doc. ChainConfig's members and their defaults, from_params (reading and range
+// checks) and kChainParamSpecs (what `fullback-plugin info` and the unknown-key message show)
+// are all made from it. config/kick_chain/chain.toml, the params file a role may name, holds the
+// same values (a test reads every key of it back).
 #include <array>
+#include <cstddef>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -11,6 +16,7 @@
 namespace fullback::kick_chain {
 
 inline constexpr int kMaxSamples = 12;  ///< capacity of each sample list (angles, distances, ...)
+inline constexpr double kEvalWeightMax = 1e7;  ///< bound of the evaluator's unbounded weights
 
 /// A short fixed list of numbers from a TOML array.
 struct Samples {
@@ -19,76 +25,92 @@ struct Samples {
   const double* begin() const { return v.data(); }
   const double* end() const { return v.data() + n; }
   bool operator==(const Samples&) const = default;
+  static constexpr Samples of(std::initializer_list<double> xs) {
+    Samples s;
+    for (double x : xs) s.v[static_cast<std::size_t>(s.n++)] = x;
+    return s;
+  }
 };
 
+// The chain's parameters, one row a key, in reading order:
+//   NUM(key, int|double, default, min, max, doc)    a number in [min, max]
+//   LIST(key, min, max, doc, default values...)     1..kMaxSamples numbers, each in [min, max]
+//   FLAG(key, default, doc)                         true or false
+// Search; generator gating (the deepest chain position, 1 = first action, each runs at; 0: off);
+// passes; dribble and hold; shoot; the last resorts of a pressed holder; the intercept model.
+#define FULLBACK_CHAIN_PARAMS(NUM, LIST, FLAG) \
+  NUM(max_depth, int, 3, 1, 6, "longest chain (actions), 1..6") \
+  NUM(max_nodes, int, 500, 1, 20000, "nodes evaluated per decision, 1..20000") \
+  NUM(time_budget_ms, double, 5.0, 0.05, 80.0, "wall-clock budget of one search, ms") \
+  NUM(direct_pass_max_depth, int, 3, 0, 6, "deepest chain position of direct passes (0: off)") \
+  NUM(lead_pass_max_depth, int, 3, 0, 6, "... of lead passes") \
+  NUM(through_pass_max_depth, int, 2, 0, 6, "... of through passes") \
+  NUM(cross_max_depth, int, 2, 0, 6, "... of crosses") \
+  NUM(dribble_max_depth, int, 3, 0, 6, "... of dribbles") \
+  NUM(hold_max_depth, int, 1, 0, 6, "... of hold") \
+  NUM(shoot_max_depth, int, 4, 0, 6, "... of shoots") \
+  NUM(pass_min_dist, double, 3.0, 0.0, 20.0, "shortest pass, m") \
+  NUM(pass_max_dist, double, 40.0, 1.0, 80.0, "longest pass, m") \
+  LIST(pass_end_speeds, 0.2, 3.0, "ball speeds at a standing receiver (direct passes)", 1.0, 1.6) \
+  LIST(lead_dists, 0.5, 20.0, "lead pass points: distances from the receiver, m", 3.0, 6.0) \
+  LIST(lead_angles, -180.0, 180.0, "lead pass points: directions from +x, degrees", -45.0, 0.0, 45.0) \
+  LIST(through_dists, 0.5, 30.0, "through pass points: metres beyond the offside line", 5.0, 10.0) \
+  NUM(receive_speed_max, double, 2.2, 0.2, 3.0, "fastest ball a receiver controls, m/cycle") \
+  NUM(cross_end_speed_max, double, 2.6, 0.2, 3.0, "fastest ball at the receiver of a cross") \
+  NUM(cross_min_x, double, 30.0, -52.5, 52.5, "crosses start beyond this x") \
+  NUM(cross_min_abs_y, double, 12.0, 0.0, 34.0, "crosses start wider than this |y|") \
+  NUM(predicted_kick_speed, double, 2.4, 0.5, 3.0, "one-kick ball speed assumed in predicted states") \
+  LIST(dribble_dists, 0.5, 30.0, "dribble lengths, m", 3.0, 6.0, 9.0) \
+  LIST(dribble_angles, -180.0, 180.0, "dribble directions from +x, degrees", -60.0, -30.0, 0.0, 30.0, 60.0) \
+  NUM(dribble_speed, double, 0.75, 0.1, 1.2, "metres per cycle with the ball") \
+  NUM(dribble_dash_steps_max, int, 5, 1, 10, "dashes after a dribble kick (execution), scaled by the dribble's length, 1..10") \
+  NUM(hold_steps, int, 2, 1, 10, "cycles a hold keeps the ball") \
+  NUM(shoot_max_dist, double, 28.0, 1.0, 60.0, "no shots from farther, m") \
+  NUM(shoot_points, int, 9, 1, kMaxSamples, "points sampled across the goal mouth, 1..12") \
+  NUM(shoot_speed, double, 3.0, 0.5, 3.0, "first speed of a shot (capped by what the kicks reach)") \
+  NUM(shoot_min_one_kick_speed, double, 2.0, 0.5, 3.0, "when the full-speed shot needs more kicks, a one-kick shot at least this fast is tried too") \
+  NUM(last_resort_shot_margin, int, 3, 0, 50, "pressed holder, nothing likely: shoot unless an opponent gets to the shot this many cycles before it scores") \
+  NUM(pressed_hold_clearance, double, 0.3, -10.0, 5.0, "pressed holder, no shot: hold only when the held ball stays this far (m) beyond the opponents' reach, else clear") \
+  NUM(last_resort_pass_margin, int, 1, 0, 50, "pressed holder, no shot, hold not safe: pass to the likeliest teammate unless his opponent is this many cycles early, else clear") \
+  NUM(last_resort_pass_min_x, double, -15.0, -60.0, 60.0, "... only from this ball x on (nearer our goal the clearance is safer)") \
+  FLAG(look_at_pass_target, true, "while a pass takes more kicks, turn the neck to its target (the view slot keeps it: tactical kick_neck)") \
+  NUM(opponent_dist_bonus, double, 0.5, 0.0, 5.0, "opponents reach this much beyond their kickable area, m") \
+  NUM(opponent_reach_per_count, double, 0.2, 0.0, 2.0, "+ m of reach per cycle an opponent was not seen (<= 5)") \
+  NUM(opponent_turn_steps, int, 1, 0, 5, "cycles an opponent loses before dashing") \
+  NUM(receiver_turn_steps, int, 1, 0, 5, "cycles a receiver loses before dashing") \
+  NUM(mate_max_pos_count, int, 5, 0, 1000, "teammates seen longer ago are not passed to") \
+  NUM(risk_steepness, double, 0.8, 0.01, 10.0, "success = 1 - exp(-steepness * step margin)") \
+  NUM(min_success, double, 0.45, 0.0, 1.0, "actions with a lower success are not generated") \
+  NUM(opponent_chase, double, 1.0, 0.0, 1.5, "share of full speed the chasing opponents close in on the ball") \
+  NUM(opponent_chasers, int, 2, 0, kMaxOpps, "the opponents nearest the ball's new place that chase it") \
+  NUM(opponent_shift, double, 0.3, 0.0, 1.5, "share of full speed the other opponents shift towards the ball")
+
+// The evaluator's weights, keys "eval_<member>" (EvalWeights), in the NUM form above.
+#define FULLBACK_CHAIN_EVAL_PARAMS(NUM) \
+  NUM(ball_x, double, 1.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: per metre of ball x") \
+  NUM(goal_dist, double, 1.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: per metre closer than eval_goal_dist_ref to their goal") \
+  NUM(goal_dist_ref, double, 40.0, 0.0, 200.0, "evaluator: reference distance, m") \
+  NUM(shoot_possible, double, 60.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: times the best shot's success from the holder") \
+  NUM(shoot_possible_dist, double, 22.0, 0.0, 60.0, "evaluator: shots looked for within this distance, m") \
+  NUM(shoot, double, 300.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: a shoot is worth this times its success") \
+  NUM(risk, double, 40.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per unit failure probability of each action") \
+  NUM(pressure, double, 8.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per opponent near the ball (scaled)") \
+  NUM(pressure_radius, double, 4.0, 0.1, 20.0, "evaluator: pressure radius, m") \
+  NUM(time, double, 0.2, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per cycle of the chain") \
+  NUM(out_of_pitch, double, -1000.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: terminal value, ball out of the pitch") \
+  NUM(own_goal, double, -10000.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: terminal value, ball in our goal area")
+
+#define FULLBACK_CHAIN_NUM_MEMBER(key, type, def, lo, hi, doc) type key = def;
+#define FULLBACK_CHAIN_LIST_MEMBER(key, lo, hi, doc, ...) Samples key = Samples::of({__VA_ARGS__});
+#define FULLBACK_CHAIN_FLAG_MEMBER(key, def, doc) bool key = def;
+
 struct EvalWeights {
-  double ball_x = 1.0;             ///< per metre of ball x
-  double goal_dist = 1.0;          ///< per metre closer than goal_dist_ref to their goal
-  double goal_dist_ref = 40.0;
-  double shoot_possible = 60.0;    ///< times the best shot's success from the holder
-  double shoot_possible_dist = 22.0;  ///< shots from farther are not looked for
-  double shoot = 300.0;            ///< a shoot action is worth this times its success
-  double risk = 40.0;              ///< per unit of failure probability of each action of the path
-  double pressure = 8.0;           ///< per opponent inside pressure_radius (scaled by closeness)
-  double pressure_radius = 4.0;
-  double time = 0.2;               ///< per cycle the chain takes
-  double out_of_pitch = -1000.0;   ///< terminal: the ball leaves the pitch
-  double own_goal = -10000.0;      ///< terminal: the ball ends in our goal area
+  FULLBACK_CHAIN_EVAL_PARAMS(FULLBACK_CHAIN_NUM_MEMBER)
   bool operator==(const EvalWeights&) const = default;
 };
 
 struct ChainConfig {
-  // Search.
-  int max_depth = 3;
-  int max_nodes = 500;
-  double time_budget_ms = 5.0;
-  // Generator gating: the deepest chain position (1 = first action) each runs at; 0 disables.
-  int direct_pass_max_depth = 3;
-  int lead_pass_max_depth = 3;
-  int through_pass_max_depth = 2;
-  int cross_max_depth = 2;
-  int dribble_max_depth = 3;
-  int hold_max_depth = 1;
-  int shoot_max_depth = 4;
-  // Passes.
-  double pass_min_dist = 3.0;
-  double pass_max_dist = 40.0;
-  Samples pass_end_speeds;         ///< ball speed when it reaches a standing receiver
-  Samples lead_dists;              ///< metres from the receiver
-  Samples lead_angles;             ///< degrees from the attack direction (+x)
-  Samples through_dists;           ///< metres beyond the offside line
-  double receive_speed_max = 2.2;  ///< a faster ball cannot be controlled (crosses: cross_end_speed_max)
-  double cross_end_speed_max = 2.6;
-  double cross_min_x = 30.0;
-  double cross_min_abs_y = 12.0;
-  double predicted_kick_speed = 2.4;  ///< one-kick speed of a holder in a predicted state
-  // Dribble and hold.
-  Samples dribble_dists;
-  Samples dribble_angles;          ///< degrees from the attack direction
-  double dribble_speed = 0.75;     ///< metres per cycle with the ball (kicks included)
-  int dribble_dash_steps_max = 5;  ///< execution: dashes after each dribble kick, for the longest dribbles
-  int hold_steps = 2;
-  // Shoot.
-  double shoot_max_dist = 28.0;
-  int shoot_points = 9;
-  double shoot_speed = 3.0;
-  double shoot_min_one_kick_speed = 2.0;  ///< a one-kick shot is also tried when at least this fast
-  int last_resort_shot_margin = 3;    ///< pressed, nothing likely: shoot if no opponent is this many cycles early
-  double pressed_hold_clearance = 0.3;  ///< pressed, no shot: hold only with this clearance (m), else clear
-  int last_resort_pass_margin = 1;      ///< pressed, no shot, no safe hold: pass unless his opponent is this many cycles early
-  double last_resort_pass_min_x = -15.0;  ///< ... from this ball x on (nearer our goal: clear)
-  bool look_at_pass_target = true;  ///< a pass needing more kicks: turn the neck to its target meanwhile
-  // Intercept model.
-  double opponent_dist_bonus = 0.5;   ///< opponents reach this much farther than their kickable area
-  double opponent_reach_per_count = 0.2;  ///< + metres per cycle an opponent was not seen (up to 5)
-  int opponent_turn_steps = 1;        ///< cycles an opponent loses before dashing
-  int receiver_turn_steps = 1;
-  int mate_max_pos_count = 5;         ///< teammates seen longer ago are not passed to
-  double risk_steepness = 0.8;        ///< success = 1 - exp(-steepness * step margin)
-  double min_success = 0.45;          ///< actions below are not generated
-  double opponent_chase = 1.0;        ///< share of full speed the chasers close in on the ball
-  int opponent_chasers = 2;           ///< the opponents nearest the ball's new place chase it
-  double opponent_shift = 0.3;        ///< share of full speed the others shift towards it
+  FULLBACK_CHAIN_PARAMS(FULLBACK_CHAIN_NUM_MEMBER, FULLBACK_CHAIN_LIST_MEMBER, FULLBACK_CHAIN_FLAG_MEMBER)
   EvalWeights eval;
 
   /// Reads and validates every key (throws ParamError naming file:line:col). When `params_file`
@@ -97,67 +119,25 @@ struct ChainConfig {
   bool operator==(const ChainConfig&) const = default;
 };
 
+#undef FULLBACK_CHAIN_NUM_MEMBER
+#undef FULLBACK_CHAIN_LIST_MEMBER
+#undef FULLBACK_CHAIN_FLAG_MEMBER
+
+#define FULLBACK_CHAIN_NUM_SPEC(key, type, def, lo, hi, doc) ParamSpec{#key, #type, #def, doc},
+#define FULLBACK_CHAIN_LIST_SPEC(key, lo, hi, doc, ...) ParamSpec{#key, "double[]", "[" #__VA_ARGS__ "]", doc},
+#define FULLBACK_CHAIN_FLAG_SPEC(key, def, doc) ParamSpec{#key, "bool", #def, doc},
+#define FULLBACK_CHAIN_EVAL_SPEC(key, type, def, lo, hi, doc) ParamSpec{"eval_" #key, #type, #def, doc},
+
 /// The documented parameter list (for `fullback-plugin info` and the unknown-key message).
-/// Defaults here, in ChainConfig and in config/kick_chain/chain.toml agree (a test checks it).
 inline constexpr std::array kChainParamSpecs{
     ParamSpec{"params_file", "path", "", "flat TOML file with base values (e.g. config/kick_chain/chain.toml); keys here override it"},
-    ParamSpec{"max_depth", "int", "3", "longest chain (actions), 1..6"},
-    ParamSpec{"max_nodes", "int", "500", "nodes evaluated per decision, 1..20000"},
-    ParamSpec{"time_budget_ms", "double", "5.0", "wall-clock budget of one search, ms"},
-    ParamSpec{"direct_pass_max_depth", "int", "3", "deepest chain position of direct passes (0: off)"},
-    ParamSpec{"lead_pass_max_depth", "int", "3", "... of lead passes"},
-    ParamSpec{"through_pass_max_depth", "int", "2", "... of through passes"},
-    ParamSpec{"cross_max_depth", "int", "2", "... of crosses"},
-    ParamSpec{"dribble_max_depth", "int", "3", "... of dribbles"},
-    ParamSpec{"hold_max_depth", "int", "1", "... of hold"},
-    ParamSpec{"shoot_max_depth", "int", "4", "... of shoots"},
-    ParamSpec{"pass_min_dist", "double", "3.0", "shortest pass, m"},
-    ParamSpec{"pass_max_dist", "double", "40.0", "longest pass, m"},
-    ParamSpec{"pass_end_speeds", "double[]", "[1.0, 1.6]", "ball speeds at a standing receiver (direct passes)"},
-    ParamSpec{"lead_dists", "double[]", "[3.0, 6.0]", "lead pass points: distances from the receiver, m"},
-    ParamSpec{"lead_angles", "double[]", "[-45.0, 0.0, 45.0]", "lead pass points: directions from +x, degrees"},
-    ParamSpec{"through_dists", "double[]", "[5.0, 10.0]", "through pass points: metres beyond the offside line"},
-    ParamSpec{"receive_speed_max", "double", "2.2", "fastest ball a receiver controls, m/cycle"},
-    ParamSpec{"cross_end_speed_max", "double", "2.6", "fastest ball at the receiver of a cross"},
-    ParamSpec{"cross_min_x", "double", "30.0", "crosses start beyond this x"},
-    ParamSpec{"cross_min_abs_y", "double", "12.0", "crosses start wider than this |y|"},
-    ParamSpec{"predicted_kick_speed", "double", "2.4", "one-kick ball speed assumed in predicted states"},
-    ParamSpec{"dribble_dists", "double[]", "[3.0, 6.0, 9.0]", "dribble lengths, m"},
-    ParamSpec{"dribble_angles", "double[]", "[-60.0, -30.0, 0.0, 30.0, 60.0]", "dribble directions from +x, degrees"},
-    ParamSpec{"dribble_speed", "double", "0.75", "metres per cycle with the ball"},
-    ParamSpec{"dribble_dash_steps_max", "int", "5", "dashes after a dribble kick (execution), scaled by the dribble's length, 1..10"},
-    ParamSpec{"hold_steps", "int", "2", "cycles a hold keeps the ball"},
-    ParamSpec{"shoot_max_dist", "double", "28.0", "no shots from farther, m"},
-    ParamSpec{"shoot_points", "int", "9", "points sampled across the goal mouth, 1..12"},
-    ParamSpec{"shoot_speed", "double", "3.0", "first speed of a shot (capped by what the kicks reach)"},
-    ParamSpec{"shoot_min_one_kick_speed", "double", "2.0", "when the full-speed shot needs more kicks, a one-kick shot at least this fast is tried too"},
-    ParamSpec{"last_resort_shot_margin", "int", "3", "pressed holder, nothing likely: shoot unless an opponent gets to the shot this many cycles before it scores"},
-    ParamSpec{"pressed_hold_clearance", "double", "0.3", "pressed holder, no shot: hold only when the held ball stays this far (m) beyond the opponents' reach, else clear"},
-    ParamSpec{"last_resort_pass_margin", "int", "1", "pressed holder, no shot, hold not safe: pass to the likeliest teammate unless his opponent is this many cycles early, else clear"},
-    ParamSpec{"last_resort_pass_min_x", "double", "-15.0", "... only from this ball x on (nearer our goal the clearance is safer)"},
-    ParamSpec{"look_at_pass_target", "bool", "true", "while a pass takes more kicks, turn the neck to its target (the view slot keeps it: tactical kick_neck)"},
-    ParamSpec{"opponent_dist_bonus", "double", "0.5", "opponents reach this much beyond their kickable area, m"},
-    ParamSpec{"opponent_reach_per_count", "double", "0.2", "+ m of reach per cycle an opponent was not seen (<= 5)"},
-    ParamSpec{"opponent_turn_steps", "int", "1", "cycles an opponent loses before dashing"},
-    ParamSpec{"receiver_turn_steps", "int", "1", "cycles a receiver loses before dashing"},
-    ParamSpec{"mate_max_pos_count", "int", "5", "teammates seen longer ago are not passed to"},
-    ParamSpec{"risk_steepness", "double", "0.8", "success = 1 - exp(-steepness * step margin)"},
-    ParamSpec{"min_success", "double", "0.45", "actions with a lower success are not generated"},
-    ParamSpec{"opponent_chase", "double", "1.0", "share of full speed the chasing opponents close in on the ball"},
-    ParamSpec{"opponent_chasers", "int", "2", "the opponents nearest the ball's new place that chase it"},
-    ParamSpec{"opponent_shift", "double", "0.3", "share of full speed the other opponents shift towards the ball"},
-    ParamSpec{"eval_ball_x", "double", "1.0", "evaluator: per metre of ball x"},
-    ParamSpec{"eval_goal_dist", "double", "1.0", "evaluator: per metre closer than eval_goal_dist_ref to their goal"},
-    ParamSpec{"eval_goal_dist_ref", "double", "40.0", "evaluator: reference distance, m"},
-    ParamSpec{"eval_shoot_possible", "double", "60.0", "evaluator: times the best shot's success from the holder"},
-    ParamSpec{"eval_shoot_possible_dist", "double", "22.0", "evaluator: shots looked for within this distance, m"},
-    ParamSpec{"eval_shoot", "double", "300.0", "evaluator: a shoot is worth this times its success"},
-    ParamSpec{"eval_risk", "double", "40.0", "evaluator: penalty per unit failure probability of each action"},
-    ParamSpec{"eval_pressure", "double", "8.0", "evaluator: penalty per opponent near the ball (scaled)"},
-    ParamSpec{"eval_pressure_radius", "double", "4.0", "evaluator: pressure radius, m"},
-    ParamSpec{"eval_time", "double", "0.2", "evaluator: penalty per cycle of the chain"},
-    ParamSpec{"eval_out_of_pitch", "double", "-1000.0", "evaluator: terminal value, ball out of the pitch"},
-    ParamSpec{"eval_own_goal", "double", "-10000.0", "evaluator: terminal value, ball in our goal area"},
+    FULLBACK_CHAIN_PARAMS(FULLBACK_CHAIN_NUM_SPEC, FULLBACK_CHAIN_LIST_SPEC, FULLBACK_CHAIN_FLAG_SPEC)
+    FULLBACK_CHAIN_EVAL_PARAMS(FULLBACK_CHAIN_EVAL_SPEC)
 };
+
+#undef FULLBACK_CHAIN_NUM_SPEC
+#undef FULLBACK_CHAIN_LIST_SPEC
+#undef FULLBACK_CHAIN_FLAG_SPEC
+#undef FULLBACK_CHAIN_EVAL_SPEC
 
 }  // namespace fullback::kick_chain
