@@ -34,99 +34,129 @@ bool valid_team_name(std::string_view team) {
   return true;
 }
 
+namespace {
+
+// The value of the option at args[i]: after its '=', else the next argument (which it consumes).
+struct OptionValue {
+  std::span<const std::string_view> args;
+  std::size_t& i;
+  std::string_view value;
+  bool has_value = false;
+  bool take(std::string_view& v) {
+    if (has_value) { v = value; return true; }
+    if (i + 1 >= args.size()) return false;
+    v = args[++i];
+    return true;
+  }
+  bool flag() const { return !has_value; }  // switches take no value
+};
+
+// Each returns the error message, "" when the option was set, or nullptr when `name` is none
+// of its options.
+const char* apply_connection_option(std::string_view name, OptionValue& a, PlayerOptions& o) {
+  std::string_view v;
+  if (name == "--goalie") {
+    if (!a.flag()) return "--goalie takes no value";
+    o.goalie = true;
+  } else if (name == "--coach") {
+    if (!a.flag()) return "--coach takes no value";
+    o.coach = true;
+  } else if (name == "--host") {
+    if (!a.take(v) || v.empty()) return "--host needs a host name or address";
+    o.host = std::string(v);
+  } else if (name == "--port") {
+    if (!a.take(v) || !to_int(v, o.port) || o.port < 1 || o.port > 65535) return "--port needs a port number 1..65535";
+    o.port_given = true;
+  } else if (name == "--team") {
+    if (!a.take(v) || !valid_team_name(v)) return "--team needs a name of 1..15 letters, digits, '_', '-' or '+'";
+    o.team = std::string(v);
+  } else if (name == "--reconnect") {
+    if (!a.take(v) || !to_int(v, o.reconnect_unum) || o.reconnect_unum < 1 || o.reconnect_unum > 11)
+      return "--reconnect needs a uniform number 1..11";
+  } else if (name == "--version") {
+    if (!a.take(v) || !to_double(v, o.version) || (std::floor(o.version) != 18 && std::floor(o.version) != 19))
+      return "--version needs protocol version 18 or 19";
+  } else if (name == "--server-wait") {
+    if (!a.take(v) || !to_double(v, o.server_wait_seconds) || o.server_wait_seconds <= 0)
+      return "--server-wait needs a positive number of seconds";
+  } else if (name == "--init-attempts") {
+    if (!a.take(v) || !to_int(v, o.init_attempts) || o.init_attempts < 1) return "--init-attempts needs a positive count";
+  } else if (name == "--init-timeout") {
+    if (!a.take(v) || !to_double(v, o.init_timeout_seconds) || o.init_timeout_seconds <= 0)
+      return "--init-timeout needs a positive number of seconds";
+  } else {
+    return nullptr;
+  }
+  return "";
+}
+
+const char* apply_output_option(std::string_view name, OptionValue& a, PlayerOptions& o) {
+  std::string_view v;
+  if (name == "--log-level") {
+    std::optional<LogLevel> l;
+    if (!a.take(v) || !(l = parse_log_level(v))) return "--log-level needs one of error, warn, info, debug";
+    o.log_level = *l;
+  } else if (name == "--log-dir") {
+    if (!a.take(v) || v.empty()) return "--log-dir needs a directory";
+    o.log_dir = std::string(v);
+  } else if (name == "--wm-accuracy-dir") {
+    if (!a.take(v) || v.empty()) return "--wm-accuracy-dir needs a directory";
+    o.wm_accuracy_dir = std::string(v);
+  } else if (name == "--belief-log") {
+    if (!a.take(v) || v.empty()) return "--belief-log needs a directory";
+    o.belief_log_dir = std::string(v);
+  } else if (name == "--team-config") {
+    if (!a.take(v) || v.empty()) return "--team-config needs a file";
+    o.team_config = std::string(v);
+  } else if (name == "--dataset-dir") {
+    if (!a.take(v) || v.empty()) return "--dataset-dir needs a directory";
+    o.dataset_dir = std::string(v);
+  } else if (name == "--dataset-match") {
+    if (!a.take(v) || !to_int(v, o.dataset_match) || o.dataset_match < 0 || o.dataset_match > 16000000)
+      return "--dataset-match needs a match number 0..16000000";
+  } else if (name == "--dataset-truth") {
+    if (!a.flag()) return "--dataset-truth takes no value";
+    o.dataset_truth = true;
+  } else {
+    return nullptr;
+  }
+  return "";
+}
+
+// The long name of args[i] ("-p" is "--port"), with its "=value" split off; empty when it is no option.
+std::string_view option_name(std::string_view a, std::string_view& value, bool& has_value) {
+  if (a.starts_with("--")) {
+    if (const auto eq = a.find('='); eq != std::string_view::npos) {
+      value = a.substr(eq + 1);
+      has_value = true;
+      return a.substr(0, eq);
+    }
+    return a;
+  }
+  if (a == "-h") return "--host";
+  if (a == "-p") return "--port";
+  if (a == "-t") return "--team";
+  if (a == "-g") return "--goalie";
+  return {};
+}
+
+}  // namespace
+
 ParsedOptions parse_player_options(std::span<const std::string_view> args) {
   ParsedOptions out;
   PlayerOptions& o = out.options;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    std::string_view a = args[i];
-    std::string_view name = a, value;
-    bool has_value = false;
-    if (a.starts_with("--")) {
-      if (const auto eq = a.find('='); eq != std::string_view::npos) {
-        name = a.substr(0, eq);
-        value = a.substr(eq + 1);
-        has_value = true;
-      }
-    } else if (a == "-h") {
-      name = "--host";
-    } else if (a == "-p") {
-      name = "--port";
-    } else if (a == "-t") {
-      name = "--team";
-    } else if (a == "-g") {
-      name = "--goalie";
-    } else {
-      return fail("unexpected argument '" + std::string(a) + "' (see --help)");
-    }
-    auto take = [&](std::string_view& v) -> bool {
-      if (has_value) { v = value; return true; }
-      if (i + 1 >= args.size()) return false;
-      v = args[++i];
-      return true;
-    };
-    auto flag = [&]() -> bool { return !has_value; };  // switches take no value
-    const std::string n(name);
-    std::string_view v;
+    OptionValue a{args, i, {}, false};
+    const std::string_view name = option_name(args[i], a.value, a.has_value);
+    if (name.empty()) return fail("unexpected argument '" + std::string(args[i]) + "' (see --help)");
     if (name == "--help") {
       out.outcome = ParsedOptions::Outcome::Help;
       return out;
-    } else if (name == "--goalie") {
-      if (!flag()) return fail("--goalie takes no value");
-      o.goalie = true;
-    } else if (name == "--coach") {
-      if (!flag()) return fail("--coach takes no value");
-      o.coach = true;
-    } else if (name == "--host") {
-      if (!take(v) || v.empty()) return fail("--host needs a host name or address");
-      o.host = std::string(v);
-    } else if (name == "--port") {
-      if (!take(v) || !to_int(v, o.port) || o.port < 1 || o.port > 65535) return fail("--port needs a port number 1..65535");
-      o.port_given = true;
-    } else if (name == "--team") {
-      if (!take(v) || !valid_team_name(v)) return fail("--team needs a name of 1..15 letters, digits, '_', '-' or '+'");
-      o.team = std::string(v);
-    } else if (name == "--reconnect") {
-      if (!take(v) || !to_int(v, o.reconnect_unum) || o.reconnect_unum < 1 || o.reconnect_unum > 11)
-        return fail("--reconnect needs a uniform number 1..11");
-    } else if (name == "--version") {
-      if (!take(v) || !to_double(v, o.version) || (std::floor(o.version) != 18 && std::floor(o.version) != 19))
-        return fail("--version needs protocol version 18 or 19");
-    } else if (name == "--log-level") {
-      std::optional<LogLevel> l;
-      if (!take(v) || !(l = parse_log_level(v))) return fail("--log-level needs one of error, warn, info, debug");
-      o.log_level = *l;
-    } else if (name == "--log-dir") {
-      if (!take(v) || v.empty()) return fail("--log-dir needs a directory");
-      o.log_dir = std::string(v);
-    } else if (name == "--wm-accuracy-dir") {
-      if (!take(v) || v.empty()) return fail("--wm-accuracy-dir needs a directory");
-      o.wm_accuracy_dir = std::string(v);
-    } else if (name == "--belief-log") {
-      if (!take(v) || v.empty()) return fail("--belief-log needs a directory");
-      o.belief_log_dir = std::string(v);
-    } else if (name == "--team-config") {
-      if (!take(v) || v.empty()) return fail("--team-config needs a file");
-      o.team_config = std::string(v);
-    } else if (name == "--server-wait") {
-      if (!take(v) || !to_double(v, o.server_wait_seconds) || o.server_wait_seconds <= 0)
-        return fail("--server-wait needs a positive number of seconds");
-    } else if (name == "--init-attempts") {
-      if (!take(v) || !to_int(v, o.init_attempts) || o.init_attempts < 1) return fail("--init-attempts needs a positive count");
-    } else if (name == "--init-timeout") {
-      if (!take(v) || !to_double(v, o.init_timeout_seconds) || o.init_timeout_seconds <= 0)
-        return fail("--init-timeout needs a positive number of seconds");
-    } else if (name == "--dataset-dir") {
-      if (!take(v) || v.empty()) return fail("--dataset-dir needs a directory");
-      o.dataset_dir = std::string(v);
-    } else if (name == "--dataset-match") {
-      if (!take(v) || !to_int(v, o.dataset_match) || o.dataset_match < 0 || o.dataset_match > 16000000)
-        return fail("--dataset-match needs a match number 0..16000000");
-    } else if (name == "--dataset-truth") {
-      if (!flag()) return fail("--dataset-truth takes no value");
-      o.dataset_truth = true;
-    } else {
-      return fail("unknown option '" + n + "' (see --help)");
     }
+    const char* error = apply_connection_option(name, a, o);
+    if (!error) error = apply_output_option(name, a, o);
+    if (!error) return fail("unknown option '" + std::string(name) + "' (see --help)");
+    if (*error) return fail(error);
   }
   if (o.coach && o.goalie) return fail("--coach and --goalie exclude each other");
   if (o.coach && o.reconnect_unum > 0) return fail("--coach and --reconnect exclude each other");

@@ -117,43 +117,89 @@ const WorldState& PluginDecisionMaker::world_for(SlotRuntime& s, const agent::De
   return in.wm;
 }
 
-void PluginDecisionMaker::decide(const agent::DecisionInput& in, CommandSet& out) {
+template <class Call>
+bool PluginDecisionMaker::guarded(Slot slot, double budget_ms, Call&& call) {
   using Clock = std::chrono::steady_clock;
-  // Runs one plugin call into a scratch command set; on an exception or an overrun the scratch
-  // is dropped and the fallback decides. Returns true when the plugin's decision stands.
-  const auto guarded = [&](Slot slot, auto&& call) -> bool {
-    SlotRuntime& rt = slots_[static_cast<std::size_t>(slot)];
-    SlotStats& st = stats_[static_cast<std::size_t>(slot)];
-    ++st.calls;
-    std::string failure;
-    const auto t0 = Clock::now();
-    try {
-      call();
-    } catch (const std::exception& e) {
-      failure = std::string("plugin '") + rt.plugin_name + "' threw: " + e.what();
-    } catch (...) {
-      failure = "plugin '" + rt.plugin_name + "' threw a non-standard exception";
-    }
-    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    if (ms > st.max_ms) st.max_ms = ms;
-    if (!failure.empty()) {
-      ++st.exceptions;
-      ++st.fallbacks;
-      report(slot, failure + "; using the fallback", st.exceptions);
-      return false;
-    }
-    const double limit = in.budget_ms * rt.share;
-    if (in.budget_ms > 0 && ms > limit) {
-      ++st.overruns;
-      ++st.fallbacks;
-      report(slot, "plugin '" + rt.plugin_name + "' took " + std::to_string(ms) + " ms, over its " + std::to_string(limit) +
-                       " ms share; using the fallback",
-             st.overruns);
-      return false;
-    }
-    return true;
-  };
+  SlotRuntime& rt = slots_[static_cast<std::size_t>(slot)];
+  SlotStats& st = stats_[static_cast<std::size_t>(slot)];
+  ++st.calls;
+  std::string failure;
+  const auto t0 = Clock::now();
+  try {
+    call();
+  } catch (const std::exception& e) {
+    failure = std::string("plugin '") + rt.plugin_name + "' threw: " + e.what();
+  } catch (...) {
+    failure = "plugin '" + rt.plugin_name + "' threw a non-standard exception";
+  }
+  const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  if (ms > st.max_ms) st.max_ms = ms;
+  if (!failure.empty()) {
+    ++st.exceptions;
+    ++st.fallbacks;
+    report(slot, failure + "; using the fallback", st.exceptions);
+    return false;
+  }
+  const double limit = budget_ms * rt.share;
+  if (budget_ms > 0 && ms > limit) {
+    ++st.overruns;
+    ++st.fallbacks;
+    report(slot, "plugin '" + rt.plugin_name + "' took " + std::to_string(ms) + " ms, over its " + std::to_string(limit) +
+                     " ms share; using the fallback",
+           st.overruns);
+    return false;
+  }
+  return true;
+}
 
+void PluginDecisionMaker::decide_kick(const agent::DecisionInput& in, CommandSet& out) {
+  const WorldView w(world_for(slots_[static_cast<std::size_t>(Slot::Kick)], in));
+  CommandSet scratch;
+  Actions act(scratch, w);
+  KickDecision d;
+  bool ok = false;
+  if (kick_) ok = guarded(Slot::Kick, in.budget_ms, [&] { d = kick_->decide(w, act); });
+  else ++stats_[static_cast<std::size_t>(Slot::Kick)].fallbacks;
+  if (ok) {
+    apply_kick_decision(d, act);
+    if (kick_observer_) kick_observer_->on_kick(in, w.state(), d);
+  } else {
+    scratch.clear();
+    d = fallback_kick(w);
+    apply_kick_decision(d, act);
+  }
+  out = scratch;
+  last_kick_ = d;
+  last_kick_fallback_ = !ok;
+}
+
+void PluginDecisionMaker::decide_move(const agent::DecisionInput& in, CommandSet& out) {
+  const WorldView w(world_for(slots_[static_cast<std::size_t>(Slot::Move)], in));
+  CommandSet scratch;
+  Actions act(scratch, w);
+  bool ok = false;
+  if (move_) ok = guarded(Slot::Move, in.budget_ms, [&] { move_->decide(w, act); });
+  else ++stats_[static_cast<std::size_t>(Slot::Move)].fallbacks;
+  if (!ok) {
+    scratch.clear();
+    fallback_move(w, act);
+  }
+  out = scratch;
+}
+
+void PluginDecisionMaker::decide_view(const agent::DecisionInput& in, bool kicked, CommandSet& out) {
+  const WorldView w(world_for(slots_[static_cast<std::size_t>(Slot::View)], in));
+  Actions act(out, w);
+  ViewDecision d;
+  bool ok = false;
+  const KickDecision* kick = kicked ? &last_kick_ : nullptr;  // this cycle's, set by decide_kick
+  if (view_) ok = guarded(Slot::View, in.budget_ms, [&] { d = view_->decide(w, out, kick); });
+  else ++stats_[static_cast<std::size_t>(Slot::View)].fallbacks;
+  if (!ok) d = fallback_view(w);
+  apply_view_decision(d, act);
+}
+
+void PluginDecisionMaker::decide(const agent::DecisionInput& in, CommandSet& out) {
   if (!in.wm.valid) return;  // nothing sensible to decide on yet
   // Behaviours reach this cycle's worlds through the context (for predictors of another world).
   struct Worlds {
@@ -162,55 +208,14 @@ void PluginDecisionMaker::decide(const agent::DecisionInput& in, CommandSet& out
   } const worlds{*context_};
   context_->set_worlds(&in.wm, in.fwm);
 
-  // ---- body: kick slot when the ball is kickable (on the kick slot's world), else move ----
-  SlotRuntime& kick_rt = slots_[static_cast<std::size_t>(Slot::Kick)];
+  // Body: the kick slot when the ball is kickable (on the kick slot's world), else the move slot.
+  const SlotRuntime& kick_rt = slots_[static_cast<std::size_t>(Slot::Kick)];
   const WorldState* kick_world_peek = (kick_rt.world == WorldSource::Fullstate && in.fwm) ? in.fwm : &in.wm;
   const bool kicked = kick_world_peek->self.kickable;
-  if (kicked) {
-    const WorldView w(world_for(kick_rt, in));
-    CommandSet scratch;
-    Actions act(scratch, w);
-    KickDecision d;
-    bool ok = false;
-    if (kick_) ok = guarded(Slot::Kick, [&] { d = kick_->decide(w, act); });
-    else ++stats_[static_cast<std::size_t>(Slot::Kick)].fallbacks;
-    if (ok) {
-      apply_kick_decision(d, act);
-      if (kick_observer_) kick_observer_->on_kick(in, w.state(), d);
-    } else {
-      scratch.clear();
-      d = fallback_kick(w);
-      apply_kick_decision(d, act);
-    }
-    out = scratch;
-    last_kick_ = d;
-    last_kick_fallback_ = !ok;
-  } else {
-    const WorldView w(world_for(slots_[static_cast<std::size_t>(Slot::Move)], in));
-    CommandSet scratch;
-    Actions act(scratch, w);
-    bool ok = false;
-    if (move_) ok = guarded(Slot::Move, [&] { move_->decide(w, act); });
-    else ++stats_[static_cast<std::size_t>(Slot::Move)].fallbacks;
-    if (!ok) {
-      scratch.clear();
-      fallback_move(w, act);
-    }
-    out = scratch;
-  }
-
-  // ---- view: every cycle, after the body decision ----
-  {
-    const WorldView w(world_for(slots_[static_cast<std::size_t>(Slot::View)], in));
-    Actions act(out, w);
-    ViewDecision d;
-    bool ok = false;
-    const KickDecision* kick = kicked ? &last_kick_ : nullptr;  // this cycle's, set above
-    if (view_) ok = guarded(Slot::View, [&] { d = view_->decide(w, out, kick); });
-    else ++stats_[static_cast<std::size_t>(Slot::View)].fallbacks;
-    if (!ok) d = fallback_view(w);
-    apply_view_decision(d, act);
-  }
+  if (kicked) decide_kick(in, out);
+  else decide_move(in, out);
+  // View: every cycle, after the body decision.
+  decide_view(in, kicked, out);
 }
 
 }  // namespace fullback::host

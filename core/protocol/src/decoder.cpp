@@ -99,22 +99,8 @@ MessageType Decoder::decode(std::string_view datagram) {
   return t;
 }
 
-MessageType Decoder::decode_body(std::string_view datagram) {
-  SexpTokenizer c(datagram);
-  ParseError e;
-  std::string_view name;
-  if (!c.open()) {
-    const Token t = c.peek();
-    set_error("message", t.kind == TokenKind::End ? "empty datagram" : "expected '('", t.text, t.offset);
-    return MessageType::Malformed;
-  }
-  if (!c.atom(name)) {
-    const Token t = c.peek();
-    set_error("message", "expected message name", t.text, t.offset);
-    return MessageType::Malformed;
-  }
+MessageType Decoder::parse_body(std::string_view name, SexpTokenizer& c, ParseError& e, bool& ok) {
   MessageType type = MessageType::Unknown;
-  bool ok = true;
   switch (name.size()) {
     case 2:
       if (is(name, "ok")) { type = MessageType::Ok; ok = parse_reply(c, reply_, e); }
@@ -174,6 +160,25 @@ MessageType Decoder::decode_body(std::string_view datagram) {
     default:
       break;
   }
+  return type;
+}
+
+MessageType Decoder::decode_body(std::string_view datagram) {
+  SexpTokenizer c(datagram);
+  ParseError e;
+  std::string_view name;
+  if (!c.open()) {
+    const Token t = c.peek();
+    set_error("message", t.kind == TokenKind::End ? "empty datagram" : "expected '('", t.text, t.offset);
+    return MessageType::Malformed;
+  }
+  if (!c.atom(name)) {
+    const Token t = c.peek();
+    set_error("message", "expected message name", t.text, t.offset);
+    return MessageType::Malformed;
+  }
+  bool ok = true;
+  const MessageType type = parse_body(name, c, e, ok);
   if (type == MessageType::Unknown) {
     // Still tell well-formed unknown messages apart from garbage.
     if (!c.skip_to_close()) {

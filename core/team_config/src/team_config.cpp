@@ -304,76 +304,78 @@ RoleConfig load_role_file(const fs::path& file, std::string role_name) {
   return read_role(t, file.string(), role_name, WorldDefaults{});
 }
 
-TeamConfig load_team_config(const fs::path& path) {
-  TeamConfig cfg;
-  cfg.file = path;
-  const std::string file = path.string();
-  const toml::table root = parse_file(path, {});
-  const fs::path base = path.parent_path();
-  TableReader r(root, file, "the team file");
+namespace {
 
-  if (const toml::table* t = r.table("team")) {
-    TableReader tr(*t, file, "[team]");
-    cfg.team_name = tr.opt<std::string>("name", "a string").value_or(cfg.team_name);
-    if (cfg.team_name.empty() || cfg.team_name.size() > 15 || cfg.team_name.find_first_of(" ()\"") != std::string::npos)
-      fail(tr.pos(*t->get("name")), "team name must be 1-15 characters without spaces, quotes or parentheses");
-    tr.finish();
-  }
-  if (const toml::table* t = r.table("server")) {
-    TableReader sr(*t, file, "[server]");
-    cfg.host = sr.opt<std::string>("host", "a string").value_or(cfg.host);
-    cfg.port = static_cast<int>(sr.opt<std::int64_t>("port", "an integer").value_or(cfg.port));
-    cfg.coach_port = static_cast<int>(sr.opt<std::int64_t>("coach_port", "an integer").value_or(cfg.coach_port));
-    cfg.protocol_version = static_cast<int>(sr.opt<std::int64_t>("protocol_version", "an integer").value_or(cfg.protocol_version));
-    if (cfg.protocol_version != 18 && cfg.protocol_version != 19)
-      fail(sr.pos(*t->get("protocol_version")), "protocol_version must be 18 or 19");
-    sr.finish();
-  }
-  if (const toml::table* t = r.table("plugins")) {
-    TableReader pr(*t, file, "[plugins]");
-    if (const toml::array* a = pr.array("paths")) {
-      for (const auto& el : *a) {
-        auto s = el.value_exact<std::string>();
-        if (!s) fail(pos_of(el, file), "[plugins] paths must hold strings");
-        const fs::path p(*s);
-        cfg.plugin_paths.push_back(p.is_absolute() ? p : (base / p).lexically_normal());
-      }
+fs::path resolve_against(const fs::path& base, const std::string& p) {
+  const fs::path path(p);
+  return path.is_absolute() ? path : (base / path).lexically_normal();
+}
+
+void read_team(const toml::table& t, const std::string& file, TeamConfig& cfg) {
+  TableReader tr(t, file, "[team]");
+  cfg.team_name = tr.opt<std::string>("name", "a string").value_or(cfg.team_name);
+  if (cfg.team_name.empty() || cfg.team_name.size() > 15 || cfg.team_name.find_first_of(" ()\"") != std::string::npos)
+    fail(tr.pos(*t.get("name")), "team name must be 1-15 characters without spaces, quotes or parentheses");
+  tr.finish();
+}
+
+void read_server(const toml::table& t, const std::string& file, TeamConfig& cfg) {
+  TableReader sr(t, file, "[server]");
+  cfg.host = sr.opt<std::string>("host", "a string").value_or(cfg.host);
+  cfg.port = static_cast<int>(sr.opt<std::int64_t>("port", "an integer").value_or(cfg.port));
+  cfg.coach_port = static_cast<int>(sr.opt<std::int64_t>("coach_port", "an integer").value_or(cfg.coach_port));
+  cfg.protocol_version = static_cast<int>(sr.opt<std::int64_t>("protocol_version", "an integer").value_or(cfg.protocol_version));
+  if (cfg.protocol_version != 18 && cfg.protocol_version != 19)
+    fail(sr.pos(*t.get("protocol_version")), "protocol_version must be 18 or 19");
+  sr.finish();
+}
+
+void read_plugins(const toml::table& t, const std::string& file, const fs::path& base, TeamConfig& cfg) {
+  TableReader pr(t, file, "[plugins]");
+  if (const toml::array* a = pr.array("paths")) {
+    for (const auto& el : *a) {
+      auto s = el.value_exact<std::string>();
+      if (!s) fail(pos_of(el, file), "[plugins] paths must hold strings");
+      cfg.plugin_paths.push_back(resolve_against(base, *s));
     }
-    cfg.unload_plugins = pr.opt<bool>("unload", "true or false").value_or(false);
-    pr.finish();
   }
-  if (const toml::table* t = r.table("log")) {
-    TableReader lr(*t, file, "[log]");
-    if (auto d = lr.opt<std::string>("dir", "a string")) {
-      const fs::path p(*d);
-      cfg.log_dir = p.is_absolute() ? p : (base / p).lexically_normal();
-    }
-    cfg.log_level = lr.opt<std::string>("level", "a string").value_or(cfg.log_level);
-    static constexpr std::string_view kLevels[] = {"error", "warn", "info", "debug"};
-    if (std::find(std::begin(kLevels), std::end(kLevels), cfg.log_level) == std::end(kLevels))
-      fail(lr.pos(*t->get("level")), "log level must be error, warn, info or debug");
-    lr.finish();
-  }
+  cfg.unload_plugins = pr.opt<bool>("unload", "true or false").value_or(false);
+  pr.finish();
+}
+
+void read_log(const toml::table& t, const std::string& file, const fs::path& base, TeamConfig& cfg) {
+  TableReader lr(t, file, "[log]");
+  if (auto d = lr.opt<std::string>("dir", "a string")) cfg.log_dir = resolve_against(base, *d);
+  cfg.log_level = lr.opt<std::string>("level", "a string").value_or(cfg.log_level);
+  static constexpr std::string_view kLevels[] = {"error", "warn", "info", "debug"};
+  if (std::find(std::begin(kLevels), std::end(kLevels), cfg.log_level) == std::end(kLevels))
+    fail(lr.pos(*t.get("level")), "log level must be error, warn, info or debug");
+  lr.finish();
+}
+
+WorldDefaults read_worlds(const toml::table& t, const std::string& file) {
   WorldDefaults worlds;
-  if (const toml::table* t = r.table("worlds")) {
-    TableReader wr(*t, file, "[worlds]");
-    for (Slot s : {Slot::Move, Slot::Kick, Slot::View}) {
-      if (auto w = wr.opt<std::string>(slot_name(s), "\"noisy\" or \"fullstate\"")) {
-        const toml::node& n = *t->get(slot_name(s));
-        const auto ws = parse_world(*w);
-        if (!ws) fail(wr.pos(n), "[worlds] " + std::string(slot_name(s)) + " must be \"noisy\" or \"fullstate\", got \"" + *w + "\"");
-        worlds.world[static_cast<std::size_t>(s)] = *ws;
-        worlds.pos[static_cast<std::size_t>(s)] = wr.pos(n);
-      }
+  TableReader wr(t, file, "[worlds]");
+  for (Slot s : {Slot::Move, Slot::Kick, Slot::View}) {
+    if (auto w = wr.opt<std::string>(slot_name(s), "\"noisy\" or \"fullstate\"")) {
+      const toml::node& n = *t.get(slot_name(s));
+      const auto ws = parse_world(*w);
+      if (!ws) fail(wr.pos(n), "[worlds] " + std::string(slot_name(s)) + " must be \"noisy\" or \"fullstate\", got \"" + *w + "\"");
+      worlds.world[static_cast<std::size_t>(s)] = *ws;
+      worlds.pos[static_cast<std::size_t>(s)] = wr.pos(n);
     }
-    wr.finish();
   }
-  const toml::table* roles = r.table("roles");
-  if (!roles) fail(SourcePos{file, 1, 1}, "missing [roles] table");
-  for (const auto& [k, n] : *roles) {
+  wr.finish();
+  return worlds;
+}
+
+// [roles]: each a role file name (relative to the team file) or an inline table.
+void read_roles(const toml::table& roles, const std::string& file, const fs::path& base, const WorldDefaults& worlds,
+                TeamConfig& cfg) {
+  for (const auto& [k, n] : roles) {
     const std::string name(k.str());
     if (auto rel = n.value_exact<std::string>()) {
-      const fs::path rp = fs::path(*rel).is_absolute() ? fs::path(*rel) : (base / *rel).lexically_normal();
+      const fs::path rp = resolve_against(base, *rel);
       const toml::table rt = parse_file(rp, pos_of(n, file));
       cfg.roles.emplace(name, read_role(rt, rp.string(), name, worlds));
     } else if (const auto* t = n.as_table()) {
@@ -382,23 +384,27 @@ TeamConfig load_team_config(const fs::path& path) {
       fail(pos_of(n, file), "role '" + name + "' must be a role file name or a table");
     }
   }
-  r.node("roles");
+}
 
-  const toml::table* players = r.table("players");
-  if (!players) fail(SourcePos{file, 1, 1}, "missing [players] table (unum = \"role\" for 1..11)");
+int shirt_number(const std::string& key) {
+  try {
+    std::size_t used = 0;
+    const int unum = std::stoi(key, &used);
+    return used == key.size() ? unum : 0;
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+// [players]: all eleven, each with a known role, exactly one of them a goalie.
+void read_players(const toml::table& players, const std::string& file, TeamConfig& cfg) {
   std::string role_names;
   for (const auto& [name, role] : cfg.roles) role_names += (role_names.empty() ? "" : ", ") + name;
-  for (const auto& [k, n] : *players) {
+  for (const auto& [k, n] : players) {
     PlayerConfig p;
     p.pos = pos_of(n, file);
     const std::string key(k.str());
-    try {
-      std::size_t used = 0;
-      p.unum = std::stoi(key, &used);
-      if (used != key.size()) p.unum = 0;
-    } catch (const std::exception&) {
-      p.unum = 0;
-    }
+    p.unum = shirt_number(key);
     if (p.unum < 1 || p.unum > 11) fail(p.pos, "[players] keys are shirt numbers 1..11, got '" + key + "'");
     auto role = n.value_exact<std::string>();
     if (!role) fail(p.pos, "player " + key + " must name a role (a string)");
@@ -407,31 +413,55 @@ TeamConfig load_team_config(const fs::path& path) {
     cfg.players.push_back(std::move(p));
   }
   std::sort(cfg.players.begin(), cfg.players.end(), [](const auto& a, const auto& b) { return a.unum < b.unum; });
-  if (cfg.players.size() != 11) fail(pos_of(*players, file), "[players] must list all 11 players, found " + std::to_string(cfg.players.size()));
+  if (cfg.players.size() != 11) fail(pos_of(players, file), "[players] must list all 11 players, found " + std::to_string(cfg.players.size()));
   int goalies = 0;
   for (const auto& p : cfg.players) goalies += cfg.roles.at(p.role).goalie ? 1 : 0;
-  if (goalies != 1) fail(pos_of(*players, file), "exactly one player must have a goalie role (goalie = true), found " + std::to_string(goalies));
-  if (const toml::table* t = r.table("coach")) read_coach(*t, file, cfg);
-  if (const toml::table* t = r.table("dataset")) {
-    TableReader dr(*t, file, "[dataset]");
-    DatasetConfig& d = cfg.dataset;
-    d.pos = dr.pos();
-    d.enabled = dr.opt<bool>("enabled", "true or false").value_or(true);
-    if (auto dir = dr.opt<std::string>("dir", "a string")) {
-      const fs::path p(*dir);
-      d.dir = p.is_absolute() ? p : (base / p).lexically_normal();
-    }
-    d.truth = dr.opt<bool>("truth", "true or false").value_or(false);
-    if (auto n = dr.opt<std::int64_t>("flush_rows", "an integer")) {
-      if (*n < 1 || *n > 100000) fail(dr.pos(*t->get("flush_rows")), "[dataset] flush_rows must be 1..100000");
-      d.flush_rows = static_cast<int>(*n);
-    }
-    if (auto n = dr.opt<std::int64_t>("match", "an integer")) {
-      if (*n < 0 || *n > 16000000) fail(dr.pos(*t->get("match")), "[dataset] match must be 0..16000000");
-      d.match = static_cast<int>(*n);
-    }
-    dr.finish();
+  if (goalies != 1) fail(pos_of(players, file), "exactly one player must have a goalie role (goalie = true), found " + std::to_string(goalies));
+}
+
+void read_dataset(const toml::table& t, const std::string& file, const fs::path& base, TeamConfig& cfg) {
+  TableReader dr(t, file, "[dataset]");
+  DatasetConfig& d = cfg.dataset;
+  d.pos = dr.pos();
+  d.enabled = dr.opt<bool>("enabled", "true or false").value_or(true);
+  if (auto dir = dr.opt<std::string>("dir", "a string")) d.dir = resolve_against(base, *dir);
+  d.truth = dr.opt<bool>("truth", "true or false").value_or(false);
+  if (auto n = dr.opt<std::int64_t>("flush_rows", "an integer")) {
+    if (*n < 1 || *n > 100000) fail(dr.pos(*t.get("flush_rows")), "[dataset] flush_rows must be 1..100000");
+    d.flush_rows = static_cast<int>(*n);
   }
+  if (auto n = dr.opt<std::int64_t>("match", "an integer")) {
+    if (*n < 0 || *n > 16000000) fail(dr.pos(*t.get("match")), "[dataset] match must be 0..16000000");
+    d.match = static_cast<int>(*n);
+  }
+  dr.finish();
+}
+
+}  // namespace
+
+TeamConfig load_team_config(const fs::path& path) {
+  TeamConfig cfg;
+  cfg.file = path;
+  const std::string file = path.string();
+  const toml::table root = parse_file(path, {});
+  const fs::path base = path.parent_path();
+  TableReader r(root, file, "the team file");
+
+  if (const toml::table* t = r.table("team")) read_team(*t, file, cfg);
+  if (const toml::table* t = r.table("server")) read_server(*t, file, cfg);
+  if (const toml::table* t = r.table("plugins")) read_plugins(*t, file, base, cfg);
+  if (const toml::table* t = r.table("log")) read_log(*t, file, base, cfg);
+  WorldDefaults worlds;
+  if (const toml::table* t = r.table("worlds")) worlds = read_worlds(*t, file);
+  const toml::table* roles = r.table("roles");
+  if (!roles) fail(SourcePos{file, 1, 1}, "missing [roles] table");
+  read_roles(*roles, file, base, worlds, cfg);
+  r.node("roles");
+  const toml::table* players = r.table("players");
+  if (!players) fail(SourcePos{file, 1, 1}, "missing [players] table (unum = \"role\" for 1..11)");
+  read_players(*players, file, cfg);
+  if (const toml::table* t = r.table("coach")) read_coach(*t, file, cfg);
+  if (const toml::table* t = r.table("dataset")) read_dataset(*t, file, base, cfg);
   r.finish();
   return cfg;
 }

@@ -160,13 +160,17 @@ void invert_var(const double h[3][3], double& pos_var, double& face_var) {
   face_var = std::fabs(c22) * kRad2Deg * kRad2Deg;
 }
 
-}  // namespace
+// Face directions worth a Gauss-Newton start.
+struct FaceCandidates {
+  std::array<double, kMaxFaceCandidates> face{};
+  int count = 0;
+  void add(double f) {
+    if (count < kMaxFaceCandidates) face[static_cast<std::size_t>(count++)] = normalize_deg(f);
+  }
+};
 
-SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, double qstep_l, const SelfPrior& prior) {
-  SelfEstimate out;
-  Problem pb;
-  const double sign = side_sign < 0 ? -1.0 : 1.0;
-  const double frame_rot = side_sign < 0 ? 180.0 : 0.0;
+// The identified far landmarks seen, as marks in our frame.
+void add_landmark_marks(const protocol::SeeMessage& see, double sign, double qstep_l, Problem& pb) {
   for (int i = 0; i < see.landmark_count && i < static_cast<int>(see.landmarks.size()); ++i) {
     const protocol::SeenLandmark& l = see.landmarks[static_cast<std::size_t>(i)];
     Vec2 g;
@@ -179,12 +183,11 @@ SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, doubl
     m.dist_sigma = std::max(iv.half_width() / 1.7320508, 0.005);
     m.dir_deg = l.dir;
   }
-  // Face candidates from lines (inside / outside the pitch; a direction of 0 is ambiguous).
-  std::array<double, kMaxFaceCandidates> cand{};
-  int cand_count = 0;
-  auto add_cand = [&](double f) {
-    if (cand_count < kMaxFaceCandidates) cand[static_cast<std::size_t>(cand_count++)] = normalize_deg(f);
-  };
+}
+
+// Line marks, and face candidates from lines (inside / outside the pitch; a direction of 0 is
+// ambiguous).
+void add_line_marks(const protocol::SeeMessage& see, double sign, double frame_rot, Problem& pb, FaceCandidates& cand) {
   for (int i = 0; i < see.line_count && i < 4; ++i) {
     const protocol::SeenLine& sl = see.lines[static_cast<std::size_t>(i)];
     if (!std::isfinite(sl.dir)) continue;
@@ -192,8 +195,8 @@ SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, doubl
     const double normal = lg.outward_normal_deg + frame_rot;
     const double value = lg.value * sign;
     if (sl.dir == 0.0) {
-      add_cand(normal - 90.0);
-      add_cand(normal + 90.0);
+      cand.add(normal - 90.0);
+      cand.add(normal + 90.0);
       continue;
     }
     const double a = sl.dir < 0 ? sl.dir + 90.0 : sl.dir - 90.0;
@@ -202,33 +205,35 @@ SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, doubl
     lm.value = value;
     lm.normal = normal;
     lm.a_deg = a;
-    add_cand(normal - a);
-    add_cand(normal + 180.0 - a);
+    cand.add(normal - a);
+    cand.add(normal + 180.0 - a);
   }
-  if (prior.has_face) add_cand(prior.face);
-  // Face from the pair of identified landmarks farthest apart (needs no line).
-  if (pb.mark_count >= 2) {
-    int bi = 0, bj = 1;
-    double best = -1;
-    for (int i = 0; i < pb.mark_count; ++i)
-      for (int j = i + 1; j < pb.mark_count; ++j) {
-        const double d2 = pb.marks[static_cast<std::size_t>(i)].pos.dist2(pb.marks[static_cast<std::size_t>(j)].pos);
-        if (d2 > best) { best = d2; bi = i; bj = j; }
-      }
-    const Mark& a = pb.marks[static_cast<std::size_t>(bi)];
-    const Mark& b = pb.marks[static_cast<std::size_t>(bj)];
-    const Vec2 rel = Vec2::polar(b.dist, b.dir_deg) - Vec2::polar(a.dist, a.dir_deg);
-    add_cand((b.pos - a.pos).dir_deg() - rel.dir_deg());
-  }
-  if (pb.mark_count < 2 || cand_count == 0) return out;
+}
 
-  // Candidates differ by tens of degrees when wrong, so their cost before refinement already
-  // tells them apart: refine only the best one.
+// Face from the pair of identified landmarks farthest apart (needs no line).
+void add_landmark_pair_candidate(const Problem& pb, FaceCandidates& cand) {
+  if (pb.mark_count < 2) return;
+  int bi = 0, bj = 1;
+  double best = -1;
+  for (int i = 0; i < pb.mark_count; ++i)
+    for (int j = i + 1; j < pb.mark_count; ++j) {
+      const double d2 = pb.marks[static_cast<std::size_t>(i)].pos.dist2(pb.marks[static_cast<std::size_t>(j)].pos);
+      if (d2 > best) { best = d2; bi = i; bj = j; }
+    }
+  const Mark& a = pb.marks[static_cast<std::size_t>(bi)];
+  const Mark& b = pb.marks[static_cast<std::size_t>(bj)];
+  const Vec2 rel = Vec2::polar(b.dist, b.dir_deg) - Vec2::polar(a.dist, a.dir_deg);
+  cand.add((b.pos - a.pos).dir_deg() - rel.dir_deg());
+}
+
+// Candidates differ by tens of degrees when wrong, so their cost before refinement already
+// tells them apart: refine only the best one.
+Solve refine_best_candidate(const Problem& pb, const FaceCandidates& cand) {
   int best_c = 0;
   double best_cost = 0;
   Vec2 best_p0;
-  for (int c = 0; c < cand_count; ++c) {
-    const double f = cand[static_cast<std::size_t>(c)];
+  for (int c = 0; c < cand.count; ++c) {
+    const double f = cand.face[static_cast<std::size_t>(c)];
     const Vec2 p0 = position_for_face(pb, f);
     const double cost = gauss_newton(pb, p0, f, nullptr, 0).cost;
     if (c == 0 || cost < best_cost) {
@@ -237,31 +242,49 @@ SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, doubl
       best_p0 = p0;
     }
   }
-  const Solve best = gauss_newton(pb, best_p0, cand[static_cast<std::size_t>(best_c)], nullptr, 6);
+  return gauss_newton(pb, best_p0, cand.face[static_cast<std::size_t>(best_c)], nullptr, 6);
+}
+
+// Fuses the prior when it agrees with the sighting (3 sigma), e.g. not after a teleport.
+void fuse_prior(const Problem& pb, const Solve& best, const SelfPrior& prior, SelfEstimate& out) {
+  if (!prior.has_pos && !prior.has_face) return;
+  SelfPrior gated = prior;
+  if (gated.has_pos && best.pos.dist2(prior.pos) > 9.0 * 2.0 * (out.pos_var + prior.pos_var) + 1e-4) gated.has_pos = false;
+  if (gated.has_face) {
+    const double df = normalize_deg(best.face - prior.face);
+    if (df * df > 9.0 * (out.face_var + prior.face_var) + 0.25) gated.has_face = false;
+  }
+  if (!gated.has_pos && !gated.has_face) return;
+  const Solve s = gauss_newton(pb, best.pos, best.face, &gated, 3);
+  if (!std::isfinite(s.pos.x) || !std::isfinite(s.pos.y) || !std::isfinite(s.face)) return;
+  out.pos = s.pos;
+  out.face = s.face;
+  out.used_prior = true;
+  invert_var(s.h, out.pos_var, out.face_var);
+}
+
+}  // namespace
+
+SelfEstimate localize_self(const protocol::SeeMessage& see, int side_sign, double qstep_l, const SelfPrior& prior) {
+  SelfEstimate out;
+  Problem pb;
+  const double sign = side_sign < 0 ? -1.0 : 1.0;
+  const double frame_rot = side_sign < 0 ? 180.0 : 0.0;
+  add_landmark_marks(see, sign, qstep_l, pb);
+  FaceCandidates cand;
+  add_line_marks(see, sign, frame_rot, pb, cand);
+  if (prior.has_face) cand.add(prior.face);
+  add_landmark_pair_candidate(pb, cand);
+  if (pb.mark_count < 2 || cand.count == 0) return out;
+
+  const Solve best = refine_best_candidate(pb, cand);
   if (!std::isfinite(best.pos.x) || !std::isfinite(best.pos.y) || !std::isfinite(best.face)) return out;
   out.ok = true;
   out.pos = best.pos;
   out.face = best.face;
   out.landmarks_used = pb.mark_count;
   invert_var(best.h, out.pos_var, out.face_var);
-
-  // Fuse the prior when it agrees with the sighting (3 sigma), e.g. not after a teleport.
-  if (prior.has_pos || prior.has_face) {
-    SelfPrior gated = prior;
-    if (gated.has_pos && best.pos.dist2(prior.pos) > 9.0 * 2.0 * (out.pos_var + prior.pos_var) + 1e-4) gated.has_pos = false;
-    if (gated.has_face) {
-      const double df = normalize_deg(best.face - prior.face);
-      if (df * df > 9.0 * (out.face_var + prior.face_var) + 0.25) gated.has_face = false;
-    }
-    if (gated.has_pos || gated.has_face) {
-      const Solve s = gauss_newton(pb, best.pos, best.face, &gated, 3);
-      if (!std::isfinite(s.pos.x) || !std::isfinite(s.pos.y) || !std::isfinite(s.face)) return out;
-      out.pos = s.pos;
-      out.face = s.face;
-      out.used_prior = true;
-      invert_var(s.h, out.pos_var, out.face_var);
-    }
-  }
+  fuse_prior(pb, best, prior, out);
   return out;
 }
 

@@ -151,29 +151,53 @@ void move_objects(SimContext& ctx) {
 
 }  // namespace
 
-void resolve_collisions(SimContext& ctx) {
-  auto& s = ctx.state;
-  const double ball_size = ctx.sp().ball_size;
-  std::array<Vec2, kPlayerSlots + 1> sum{};
-  std::array<int, kPlayerSlots + 1> count{};
-  std::array<bool, kPlayerSlots + 1> collided{};
-  std::array<double, kPlayerSlots> size{};
-  for (int i = 0; i < kPlayerSlots; ++i) size[i] = ctx.type_of(s.players[i]).player_size;
-  const int kBall = kPlayerSlots;
+namespace {
 
-  auto collide = [&](int obj, Vec2 at) {
-    sum[obj] += at;
-    ++count[obj];
-    collided[obj] = true;
-  };
-  auto pos_of = [&](int obj) -> Vec2& { return obj == kBall ? s.ball.pos : s.players[obj].pos; };
-  auto separate = [&](int a, int b, double sa, double sb) {
+// One pass of rcssserver's collision handling: every overlap found moves both objects apart;
+// each object ends at the mean of the places its overlaps moved it to.
+class CollisionPass {
+ public:
+  static constexpr int kBall = kPlayerSlots;
+
+  explicit CollisionPass(SimContext& ctx) : ctx_(ctx), s_(ctx.state), ball_size_(ctx.sp().ball_size) {
+    for (int i = 0; i < kPlayerSlots; ++i) size_[i] = ctx.type_of(s_.players[i]).player_size;
+  }
+
+  /// One round over the ball and all player pairs; true when anything overlapped.
+  bool round() {
+    sum_.fill({});
+    count_.fill(0);
+    const bool ball = ball_contacts();
+    const bool players = player_contacts();
+    for (int o = 0; o <= kBall; ++o) {
+      if (count_[o] > 0) pos_of(o) = sum_[o] / static_cast<double>(count_[o]);
+    }
+    return ball || players;
+  }
+
+  /// Objects that collided bounce back at a tenth of their speed.
+  void bounce() {
+    if (collided_[kBall]) s_.ball.vel *= -0.1;
+    for (int i = 0; i < kPlayerSlots; ++i) {
+      if (collided_[i]) s_.players[i].vel *= -0.1;
+    }
+  }
+
+ private:
+  void collide(int obj, Vec2 at) {
+    sum_[obj] += at;
+    ++count_[obj];
+    collided_[obj] = true;
+  }
+  Vec2& pos_of(int obj) { return obj == kBall ? s_.ball.pos : s_.players[obj].pos; }
+
+  void separate(int a, int b, double sa, double sb) {
     const Vec2 pa = pos_of(a), pb = pos_of(b);
     const Vec2 mid = (pa + pb) / 2.0;
     Vec2 ma = pa - mid, mb = pb - mid;
     const double half = (sa + sb) / 2.0 + field::kEps;
     if (pa == pb || (detail::len(ma) < field::kEps && detail::len(mb) < field::kEps)) {
-      const double ang = ctx.rng.uniform(-M_PI, M_PI);
+      const double ang = ctx_.rng.uniform(-M_PI, M_PI);
       ma = polar_rad(half, ang);
       mb = polar_rad(half, normalize_rad(ang + M_PI));
     } else {
@@ -190,61 +214,71 @@ void resolve_collisions(SimContext& ctx) {
     }
     collide(a, na);
     collide(b, nb);
-  };
-
-  bool any = false;
-  int loops = 10;
-  do {
-    any = false;
-    sum.fill({});
-    count.fill(0);
-    for (int i = 0; i < kPlayerSlots; ++i) {
-      Player& p = s.players[i];
-      if (!p.enabled || i == s.ball_holder) continue;
-      const double r = ball_size + size[i];
-      if (s.ball.pos.dist2(p.pos) < r * r) {
-        any = true;
-        p.collided_ball = true;
-        p.pending_collisions |= 1;
-        if (ctx.referee) referee::on_ball_touched(ctx, i);
-        if (s.play_mode == PlayMode::PlayOn) {
-          separate(kBall, i, ball_size, size[i]);
-        } else {
-          Vec2 b2p;
-          if (s.ball.pos == p.pos) {
-            b2p = polar_rad(r + field::kEps, ctx.rng.uniform(-M_PI, M_PI));
-          } else {
-            b2p = detail::with_len((p.pos - s.ball.pos), r + field::kEps);
-          }
-          collide(kBall, s.ball.pos);
-          collide(i, s.ball.pos + b2p);
-        }
-      }
-    }
-    for (int i = 0; i < kPlayerSlots - 1; ++i) {
-      if (!s.players[i].enabled) continue;
-      for (int j = i + 1; j < kPlayerSlots; ++j) {
-        if (!s.players[j].enabled) continue;
-        const double r = size[i] + size[j];
-        if (s.players[i].pos.dist2(s.players[j].pos) < r * r) {
-          any = true;
-          s.players[i].collided_player = s.players[j].collided_player = true;
-          s.players[i].pending_collisions |= 2;
-          s.players[j].pending_collisions |= 2;
-          separate(i, j, size[i], size[j]);
-        }
-      }
-    }
-    for (int o = 0; o <= kBall; ++o) {
-      if (count[o] > 0) pos_of(o) = sum[o] / static_cast<double>(count[o]);
-    }
-    --loops;
-  } while (any && loops > 0);
-
-  if (collided[kBall]) s.ball.vel *= -0.1;
-  for (int i = 0; i < kPlayerSlots; ++i) {
-    if (collided[i]) s.players[i].vel *= -0.1;
   }
+
+  bool ball_contacts() {
+    bool any = false;
+    for (int i = 0; i < kPlayerSlots; ++i) {
+      Player& p = s_.players[i];
+      if (!p.enabled || i == s_.ball_holder) continue;
+      const double r = ball_size_ + size_[i];
+      if (s_.ball.pos.dist2(p.pos) >= r * r) continue;
+      any = true;
+      p.collided_ball = true;
+      p.pending_collisions |= 1;
+      if (ctx_.referee) referee::on_ball_touched(ctx_, i);
+      if (s_.play_mode == PlayMode::PlayOn) {
+        separate(kBall, i, ball_size_, size_[i]);
+      } else {
+        Vec2 b2p;
+        if (s_.ball.pos == p.pos) {
+          b2p = polar_rad(r + field::kEps, ctx_.rng.uniform(-M_PI, M_PI));
+        } else {
+          b2p = detail::with_len((p.pos - s_.ball.pos), r + field::kEps);
+        }
+        collide(kBall, s_.ball.pos);
+        collide(i, s_.ball.pos + b2p);
+      }
+    }
+    return any;
+  }
+
+  bool player_contacts() {
+    bool any = false;
+    for (int i = 0; i < kPlayerSlots - 1; ++i) {
+      if (!s_.players[i].enabled) continue;
+      for (int j = i + 1; j < kPlayerSlots; ++j) {
+        if (!s_.players[j].enabled) continue;
+        const double r = size_[i] + size_[j];
+        if (s_.players[i].pos.dist2(s_.players[j].pos) < r * r) {
+          any = true;
+          s_.players[i].collided_player = s_.players[j].collided_player = true;
+          s_.players[i].pending_collisions |= 2;
+          s_.players[j].pending_collisions |= 2;
+          separate(i, j, size_[i], size_[j]);
+        }
+      }
+    }
+    return any;
+  }
+
+  SimContext& ctx_;
+  MatchState& s_;
+  double ball_size_;
+  std::array<Vec2, kPlayerSlots + 1> sum_{};
+  std::array<int, kPlayerSlots + 1> count_{};
+  std::array<bool, kPlayerSlots + 1> collided_{};
+  std::array<double, kPlayerSlots> size_{};
+};
+
+}  // namespace
+
+void resolve_collisions(SimContext& ctx) {
+  CollisionPass pass(ctx);
+  for (int loops = 10; loops > 0; --loops) {
+    if (!pass.round()) break;
+  }
+  pass.bounce();
 }
 
 void recover_all(SimContext& ctx) {

@@ -126,86 +126,130 @@ bool team_ref_from(std::string_view w, TeamRef& t) {
 
 bool leg(Cursor& c, LegCommand& l) { return c.number(l.power) && c.number(l.dir) && c.close(); }
 
+/// (dash POWER [DIR]) or the bipedal (dash (l POWER DIR) (r POWER DIR)).
+bool parse_dash(Cursor& c, ClientCommand& cmd) {
+  if (c.peek_open()) {
+    BipedalDash bd;
+    for (int n = 0; n < 2 && c.open(); ++n) {
+      auto side = c.word();
+      LegCommand l;
+      if (!leg(c, l)) return false;
+      if (side == "l" && !bd.left) bd.left = l;
+      else if (side == "r" && !bd.right) bd.right = l;
+      else return false;
+    }
+    if (!c.close()) return false;
+    cmd = bd;
+    return true;
+  }
+  Dash d;
+  if (!c.number(d.power)) return false;
+  if (!c.peek_close() && !c.number(d.dir)) return false;
+  if (!c.close()) return false;
+  cmd = d;
+  return true;
+}
+
+/// (tackle DIR [on|off]): the optional word says whether to foul.
+bool parse_tackle(Cursor& c, ClientCommand& cmd) {
+  Tackle t;
+  if (!c.number(t.dir)) return false;
+  if (!c.peek_close()) {
+    auto w = c.word();
+    if (w == "on" || w == "true") t.foul = true;
+    else if (w == "off" || w == "false") t.foul = false;
+    else return false;
+  }
+  if (!c.close()) return false;
+  cmd = t;
+  return true;
+}
+
+bool parse_change_view(Cursor& c, ClientCommand& cmd) {
+  ChangeView v;
+  auto w = parse_view_width(c.word());
+  if (!w) return false;
+  v.width = *w;
+  if (!c.peek_close()) {
+    auto q = c.word();
+    if (q == "high") v.quality = ViewQuality::High;
+    else if (q == "low") v.quality = ViewQuality::Low;
+    else return false;
+  }
+  if (!c.close()) return false;
+  cmd = v;
+  return true;
+}
+
+/// (say "MSG") or (say MSG); a message over say_msg_size is dropped, not illegal.
+bool parse_say(Cursor& c, const CommandParserOptions& opts, ClientCommand& cmd, bool& dropped) {
+  std::string_view msg;
+  if (c.peek_quote()) {
+    if (!c.quoted(msg) || !c.close()) return false;
+  } else if (!c.rest_until_last_close(msg)) {
+    return false;
+  }
+  if (msg.empty()) return false;
+  for (char ch : msg) if (!is_say_char(ch)) return false;
+  if (static_cast<int>(msg.size()) > opts.say_msg_size) { dropped = true; return true; }
+  Say s;
+  s.message.assign(msg);
+  cmd = s;
+  return true;
+}
+
+/// (ear (on|off [TEAM] [partial|complete])).
+bool parse_ear(Cursor& c, ClientCommand& cmd) {
+  if (!c.open()) return false;
+  EarCmd e;
+  auto onoff = c.word();
+  if (onoff == "on") e.on = true;
+  else if (onoff == "off") e.on = false;
+  else return false;
+  auto is_mode = [](std::string_view w) { return w == "partial" || w == "complete" || w == "p" || w == "c"; };
+  auto apply_mode = [&e](std::string_view w) {
+    const bool partial = (w == "partial" || w == "p");
+    e.partial = partial;
+    e.complete = !partial;
+  };
+  if (!c.peek_close()) {
+    auto w = c.word();
+    if (w.empty()) return false;
+    if (is_mode(w)) {
+      apply_mode(w);
+    } else {
+      if (!team_ref_from(w, e.team)) return false;
+      if (!c.peek_close()) {
+        auto m = c.word();
+        if (!is_mode(m)) return false;
+        apply_mode(m);
+      }
+    }
+  }
+  if (!c.close() || !c.close()) return false;
+  cmd = e;
+  return true;
+}
+
 /// Parses the arguments and closing ')' of one command whose keyword was read.
 bool parse_body(std::string_view kw, Cursor& c, const CommandParserOptions& opts, ClientCommand& cmd,
                 bool& dropped) {
-  if (kw == "dash") {
-    if (c.peek_open()) {
-      BipedalDash bd;
-      for (int n = 0; n < 2 && c.open(); ++n) {
-        auto side = c.word();
-        LegCommand l;
-        if (!leg(c, l)) return false;
-        if (side == "l" && !bd.left) bd.left = l;
-        else if (side == "r" && !bd.right) bd.right = l;
-        else return false;
-      }
-      if (!c.close()) return false;
-      cmd = bd;
-      return true;
-    }
-    Dash d;
-    if (!c.number(d.power)) return false;
-    if (!c.peek_close() && !c.number(d.dir)) return false;
-    if (!c.close()) return false;
-    cmd = d;
-    return true;
-  }
+  if (kw == "dash") return parse_dash(c, cmd);
   if (kw == "turn") { Turn t; if (!c.number(t.moment) || !c.close()) return false; cmd = t; return true; }
   if (kw == "turn_neck") { TurnNeck t; if (!c.number(t.moment) || !c.close()) return false; cmd = t; return true; }
   if (kw == "kick") { Kick k; if (!c.number(k.power) || !c.number(k.dir) || !c.close()) return false; cmd = k; return true; }
   if (kw == "long_kick") { LongKick k; if (!c.number(k.power) || !c.number(k.dir) || !c.close()) return false; cmd = k; return true; }
   if (kw == "catch") { Catch k; if (!c.number(k.dir) || !c.close()) return false; cmd = k; return true; }
   if (kw == "move") { Move m; if (!c.number(m.x) || !c.number(m.y) || !c.close()) return false; cmd = m; return true; }
-  if (kw == "tackle") {
-    Tackle t;
-    if (!c.number(t.dir)) return false;
-    if (!c.peek_close()) {
-      auto w = c.word();
-      if (w == "on" || w == "true") t.foul = true;
-      else if (w == "off" || w == "false") t.foul = false;
-      else return false;
-    }
-    if (!c.close()) return false;
-    cmd = t;
-    return true;
-  }
-  if (kw == "change_view") {
-    ChangeView v;
-    auto w = parse_view_width(c.word());
-    if (!w) return false;
-    v.width = *w;
-    if (!c.peek_close()) {
-      auto q = c.word();
-      if (q == "high") v.quality = ViewQuality::High;
-      else if (q == "low") v.quality = ViewQuality::Low;
-      else return false;
-    }
-    if (!c.close()) return false;
-    cmd = v;
-    return true;
-  }
+  if (kw == "tackle") return parse_tackle(c, cmd);
+  if (kw == "change_view") return parse_change_view(c, cmd);
   if (kw == "change_focus") {
     ChangeFocus f;
     if (!c.number(f.ddist) || !c.number(f.ddir) || !c.close()) return false;
     cmd = f;
     return true;
   }
-  if (kw == "say") {
-    std::string_view msg;
-    if (c.peek_quote()) {
-      if (!c.quoted(msg) || !c.close()) return false;
-    } else if (!c.rest_until_last_close(msg)) {
-      return false;
-    }
-    if (msg.empty()) return false;
-    for (char ch : msg) if (!is_say_char(ch)) return false;
-    if (static_cast<int>(msg.size()) > opts.say_msg_size) { dropped = true; return true; }
-    Say s;
-    s.message.assign(msg);
-    cmd = s;
-    return true;
-  }
+  if (kw == "say") return parse_say(c, opts, cmd, dropped);
   if (kw == "pointto") {
     if (c.keyword("off")) { if (!c.close()) return false; cmd = PointToOff{}; return true; }
     PointTo p;
@@ -220,37 +264,7 @@ bool parse_body(std::string_view kw, Cursor& c, const CommandParserOptions& opts
     cmd = a;
     return true;
   }
-  if (kw == "ear") {
-    if (!c.open()) return false;
-    EarCmd e;
-    auto onoff = c.word();
-    if (onoff == "on") e.on = true;
-    else if (onoff == "off") e.on = false;
-    else return false;
-    auto is_mode = [](std::string_view w) { return w == "partial" || w == "complete" || w == "p" || w == "c"; };
-    auto apply_mode = [&e](std::string_view w) {
-      const bool partial = (w == "partial" || w == "p");
-      e.partial = partial;
-      e.complete = !partial;
-    };
-    if (!c.peek_close()) {
-      auto w = c.word();
-      if (w.empty()) return false;
-      if (is_mode(w)) {
-        apply_mode(w);
-      } else {
-        if (!team_ref_from(w, e.team)) return false;
-        if (!c.peek_close()) {
-          auto m = c.word();
-          if (!is_mode(m)) return false;
-          apply_mode(m);
-        }
-      }
-    }
-    if (!c.close() || !c.close()) return false;
-    cmd = e;
-    return true;
-  }
+  if (kw == "ear") return parse_ear(c, cmd);
   if (kw == "clang") {
     ClangVer v;
     if (!c.open() || !c.keyword("ver") || !c.integer(v.min) || !c.integer(v.max) || !c.close() || !c.close()) return false;

@@ -78,6 +78,14 @@ class PluginDecisionMaker : public agent::DecisionMaker {
     double share = 0;
   };
   const WorldState& world_for(SlotRuntime& s, const agent::DecisionInput& in);
+  /// Runs one plugin call (into a scratch command set); false when it threw or overran its
+  /// share of `budget_ms`, and the caller's fallback decides.
+  template <class Call>
+  bool guarded(Slot slot, double budget_ms, Call&& call);
+  /// The body decision: the kick slot (ball kickable) or the move slot, then the view slot.
+  void decide_kick(const agent::DecisionInput& in, CommandSet& out);
+  void decide_move(const agent::DecisionInput& in, CommandSet& out);
+  void decide_view(const agent::DecisionInput& in, bool kicked, CommandSet& out);
   void report(Slot s, const std::string& what, std::uint64_t count);
 
   std::string role_name_;

@@ -11,6 +11,9 @@
 
 namespace fullback::protocol {
 
+class SexpTokenizer;
+namespace detail { struct ParseError; }
+
 struct DecodeStats {
   std::array<std::uint64_t, static_cast<std::size_t>(MessageType::Count_)> by_type{};
   std::uint64_t malformed = 0;   ///< not a well-formed S-expression, or a known message with bad fields
@@ -50,6 +53,9 @@ class Decoder {
 
  private:
   MessageType decode_body(std::string_view datagram);
+  /// Parses the body of the message called `name` into its struct; Unknown for a name it does
+  /// not know. `ok` is false when the body is malformed (`e` says why).
+  MessageType parse_body(std::string_view name, SexpTokenizer& c, detail::ParseError& e, bool& ok);
   /// Writes "<message>: <what> '<token>' at byte <offset>" into error_.
   void set_error(std::string_view message, std::string_view what, std::string_view token, std::size_t offset);
 
