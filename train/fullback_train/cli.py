@@ -88,8 +88,9 @@ def model_card(result, source_desc):
              f"- network: {result['data']['features']}-{'-'.join(map(str, result['config']['hidden']))}-{result.get('outputs', '?')} "
              f"{result['config']['activation']} MLP, {result['parameters']} parameters, "
              f"{len(result['history'])} epochs ({result['stopped']}), {result['seconds']:.0f} s",
-             "- heads: category, target_unum (1..11), target_index (0..10), description (softmax each, the schema's "
-             "class names as labels), target_pos (x, y in m, own-team frame), first_kick_angle (cos, sin), "
+             "- heads: category, target_unum (1..11: the kick's target, the holder himself for a hold or "
+             "dribble), target_index (0..10), pass_unum (1..11) and pass_index (0..10: the receiver, trained "
+             "on pass rows), description (softmax each, the schema's class names as labels), target_pos (x, y in m, own-team frame), first_kick_angle (cos, sin; learnt on kicks other than holds), "
              "first_kick_speed (m/cycle)", "",
              "Test figures:", "", "| prediction | figure |", "|---|---|"]
     units = {"target_position": "m", "first_kick_angle": "deg", "first_kick_speed": "m/cycle"}

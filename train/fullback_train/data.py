@@ -56,6 +56,12 @@ class TrainingData:
     def is_pass(self):
         return self.labels["category"] == self.category_names.index("pass")
 
+    @property
+    def is_hold(self):
+        if "hold" not in self.category_names:
+            return np.zeros(len(self), bool)
+        return self.labels["category"] == self.category_names.index("hold")
+
     def subset(self, rows):
         """The same data restricted to `rows` (an index array or a boolean mask)."""
         pick = lambda d: {k: v[rows] for k, v in d.items()}

@@ -19,12 +19,21 @@ class Head:
     offset: int = 0
 
 
+TABLE6_HEADS = ("category", "target_unum", "target_index", "pass_unum", "pass_index", "description",
+                "target_pos", "first_kick_angle", "first_kick_speed")
+
+
 def make_heads(data):
-    """The seven heads of the Table 6 network for a dataset (class counts from the data)."""
+    """The nine heads of the Table 6 network for a dataset (class counts from the data).
+    `pass_unum` / `pass_index` are the receiver given that the holder passes: trained on pass rows
+    only (the paper's "in passes" predictions), so they never answer "the holder himself", which
+    `target_unum` must for the 70 % of rows that hold or dribble."""
     raw = [
         ("category", "class", tuple(data.category_names)),
         ("target_unum", "class", tuple(str(u) for u in range(1, TEAM_SIZE + 1))),
         ("target_index", "class", tuple(str(i) for i in range(TEAM_SIZE))),
+        ("pass_unum", "class", tuple(str(u) for u in range(1, TEAM_SIZE + 1))),
+        ("pass_index", "class", tuple(str(i) for i in range(TEAM_SIZE))),
         ("description", "class", tuple(data.description_names)),
         ("target_pos", "regression", ("x", "y")),
         ("first_kick_angle", "regression", ("cos", "sin")),
@@ -35,6 +44,11 @@ def make_heads(data):
         heads.append(Head(name, kind, len(labels), labels, offset))
         offset += len(labels)
     return heads
+
+
+def is_table6(heads):
+    """Whether a layout has every head the nine Table 6 figures need."""
+    return {h.name for h in heads} >= set(TABLE6_HEADS)
 
 
 def only(heads, names):
@@ -51,8 +65,9 @@ def width(heads):
     return sum(h.size for h in heads)
 
 
-_CLASS_LABEL = {"category": "category", "target_unum": "target_unum",
-                "target_index": "target_index", "description": "description"}
+_CLASS_LABEL = {"category": "category", "target_unum": "target_unum", "target_index": "target_index",
+                "pass_unum": "target_unum", "pass_index": "target_index", "description": "description"}
+_PASS_ONLY = ("pass_unum", "pass_index")
 
 
 def head_targets(data, heads):
@@ -63,6 +78,8 @@ def head_targets(data, heads):
             label = _CLASS_LABEL[h.name]
             y = data.labels[label].astype(np.int64)
             m = data.masks[label] & (y >= 0) & (y < h.size)
+            if h.name in _PASS_ONLY:
+                m = m & data.is_pass
             t[h.name] = (np.where(m, y, 0), m)
         elif h.name == "target_pos":
             y = np.stack([data.labels["target_x"], data.labels["target_y"]], 1).astype(np.float32)
@@ -71,7 +88,9 @@ def head_targets(data, heads):
         elif h.name == "first_kick_angle":
             a = np.radians(data.labels["first_kick_angle"].astype(np.float64))
             y = np.stack([np.cos(a), np.sin(a)], 1).astype(np.float32)
-            m = data.masks["first_kick_angle"] & np.isfinite(y).all(1)
+            # A hold's first kick only keeps the ball in reach: its direction says nothing of the
+            # decision (std ~100 deg in our data), so the angle is learnt and scored on real kicks.
+            m = data.masks["first_kick_angle"] & np.isfinite(y).all(1) & ~data.is_hold
             t[h.name] = (np.nan_to_num(y), m)
         elif h.name == "first_kick_speed":
             y = data.labels["first_kick_speed"].astype(np.float32)[:, None]

@@ -25,10 +25,12 @@ def figures(pred, targets, data):
     out["category"] = _acc(pred["category"], y, m)
     y, m = targets["target_unum"]
     out["unum"] = _acc(pred["target_unum"], y, m)
-    out["unum_in_passes"] = _acc(pred["target_unum"], y, m & is_pass)
+    y, m = targets["pass_unum"]                   # pass rows only: the receiver head
+    out["unum_in_passes"] = _acc(pred["pass_unum"], y, m & is_pass)
     y, m = targets["target_index"]
     out["index"] = _acc(pred["target_index"], y, m)
-    out["index_in_passes"] = _acc(pred["target_index"], y, m & is_pass)
+    y, m = targets["pass_index"]
+    out["index_in_passes"] = _acc(pred["pass_index"], y, m & is_pass)
     y, m = targets["description"]
     out["description"] = _acc(pred["description"], y, m)
     y, m = targets["target_pos"]
@@ -61,8 +63,9 @@ def baselines(train, test):
     hints = test.hints
     out = {}
 
-    def majority(name):
+    def majority(name, rows=None):
         y, m = tr[name]
+        m = m if rows is None else m & rows
         return np.bincount(y[m]).argmax() if m.any() else 0
 
     y, m = te["category"]
@@ -73,7 +76,7 @@ def baselines(train, test):
                                   ("index", "target_index", ("holder_index", "nearest_index", "open_index"))):
         y, m = te[head]
         b_all = {"majority": _acc(np.full(len(y), majority(head)), y, m)}
-        b_pass = {"majority": _acc(np.full(len(y), majority(head)), y, m & is_pass)}
+        b_pass = {"majority": _acc(np.full(len(y), majority(head, train.is_pass)), y, m & is_pass)}
         for hint in hint_names:
             if hint in hints:
                 name = _HINT_NAMES[hint.split("_")[0]]

@@ -72,7 +72,7 @@ def train_one(data, run_dir, config, progress=None, heads=None, seed=2021):
                   "train_matches": int(len(np.unique(train.match))),
                   "test_matches": int(len(np.unique(test.match)))},
         "config": config.to_dict(), "heads": [h.name for h in heads], "outputs": H.width(heads),
-        "figures": metrics.figures(pred, targets, test) if len(heads) == 7 else {},
+        "figures": metrics.figures(pred, targets, test) if H.is_table6(heads) else {},
         "baselines": metrics.baselines(train, test),
         "history": trained.history, "seconds": trained.seconds, "stopped": trained.stopped,
         "parameters": int(sum(p.numel() for p in trained.net.parameters())),
@@ -82,7 +82,7 @@ def train_one(data, run_dir, config, progress=None, heads=None, seed=2021):
         y, m = targets["category"]
         result["category_confusion"] = confusion(pred["category"], y, m, len(data.category_names)).tolist()
         result["category_names"] = list(data.category_names)
-    if len(heads) == 7:
+    if H.is_table6(heads):
         export.write(os.path.join(run_dir, "model.txt"), trained, data.schema_hash, data.sorting, data.world,
                      comment=f"Fullback behaviour predictor, {data.world} inputs, sorting {data.sorting}\n"
                              f"trained on {len(tr)} rows of {data.source or 'a dataset'}")

@@ -27,6 +27,7 @@ class Figures(unittest.TestCase):
         t = self.targets
         return {"category": t["category"][0], "target_unum": t["target_unum"][0],
                 "target_index": t["target_index"][0], "description": t["description"][0],
+                "pass_unum": t["target_unum"][0], "pass_index": t["target_index"][0],
                 "target_pos": t["target_pos"][0], "first_kick_angle": t["first_kick_angle"][0] * 3.0,
                 "first_kick_speed": t["first_kick_speed"][0]}
 
@@ -54,9 +55,28 @@ class Figures(unittest.TestCase):
         p = self.perfect()
         wrong = ~self.data.is_pass
         p["target_unum"] = np.where(wrong, (p["target_unum"] + 1) % 11, p["target_unum"])
+        p["pass_unum"] = np.where(wrong, (p["pass_unum"] + 1) % 11, p["pass_unum"])
         f = metrics.figures(p, self.targets, self.data)
         self.assertEqual(f["unum_in_passes"], 100.0)
         self.assertAlmostEqual(f["unum"], 100.0 * self.data.is_pass.mean(), places=6)
+
+    def test_in_passes_is_scored_on_the_receiver_head(self):
+        p = self.perfect()
+        p["pass_unum"] = (p["pass_unum"] + 1) % 11      # the receiver head wrong everywhere
+        f = metrics.figures(p, self.targets, self.data)
+        self.assertEqual(f["unum_in_passes"], 0.0)
+        self.assertEqual(f["unum"], 100.0)
+
+    def test_receiver_heads_learn_from_pass_rows_only(self):
+        for name in ("pass_unum", "pass_index"):
+            _, m = self.targets[name]
+            self.assertTrue(m.any())
+            self.assertFalse((m & ~self.data.is_pass).any(), name)
+
+    def test_kick_angle_leaves_out_holds(self):
+        _, m = self.targets["first_kick_angle"]
+        self.assertFalse((m & self.data.is_hold).any())
+        self.assertTrue((m | self.data.is_hold).all())
 
 
 class Baselines(unittest.TestCase):

@@ -88,7 +88,7 @@ class Training(unittest.TestCase):
         self.assertEqual(w.layers[0][1].shape, (24, self.data.features.shape[1]))
         self.assertTrue((w.layers[0][1][:, -1] == 0).all())       # the constant column
         self.assertEqual([o[0] for o in w.outputs], [h.name for h in self.heads])
-        self.assertEqual(w.outputs[5][4], ["cos", "sin"])
+        self.assertEqual({o[0]: o[4] for o in w.outputs}["first_kick_angle"], ["cos", "sin"])
         x = self.test.features[:200]
         got = w.evaluate(x)
         raw = self.trained.outputs(x).astype(np.float64)
