@@ -10,12 +10,15 @@ ReceiverGuide::ReceiverGuide(const PluginContext& ctx, const Params& p)
       min_probability_(p.get<double>("guide_min_probability", {.min = 0, .max = 1, .fallback = 0})),
       near_ball_(p.get<double>("guide_near_ball", {.min = 0, .max = 30, .fallback = 0})) {
   const std::string name = p.get<std::string>("guide_predictor", {.fallback = std::string()});
+  // pass_unum (the receiver given a pass) rather than target_unum, whose answer is the holder
+  // himself for every hold and dribble.
+  const std::string output = p.get<std::string>("guide_output", {.fallback = std::string("pass_unum")});
   if (name.empty()) return;
   const auto* where = p.find("guide_predictor");
   const std::string at = (where ? where->where.str() : p.table_pos().str()) + ": guide_predictor for " + p.owner() + ": ";
   try {
     predictor_ = &ctx.require_predictor(name);
-    receiver_ = &predictor_->require_output("target_unum", OutputKind::Probabilities);
+    receiver_ = &predictor_->require_output(output, OutputKind::Probabilities);
   } catch (const ParamError& e) {
     throw ParamError(at + e.what());
   }

@@ -12,7 +12,8 @@ namespace fullback::view {
 class ReceiverGuide {
  public:
   /// Reads the guide_* parameters. With guide_predictor set, the predictor must be configured for
-  /// this player and have a `target_unum` distribution: otherwise a ParamError at load time.
+  /// this player and have the `guide_output` distribution (default `pass_unum`): otherwise a
+  /// ParamError at load time.
   ReceiverGuide(const PluginContext& ctx, const Params& p);
 
   bool enabled() const { return predictor_ != nullptr; }

@@ -123,7 +123,14 @@ TEST(GuidedView, MissingPredictorIsALoadTimeError) {
   EXPECT_NE(msg.find(":1:"), std::string::npos) << "names the line: " << msg;
 
   const std::string no_head = load_error([] { Guided g("ball_x.v1.txt"); });
-  EXPECT_NE(no_head.find("target_unum"), std::string::npos) << no_head;
+  EXPECT_NE(no_head.find("pass_unum"), std::string::npos) << no_head;
+}
+
+TEST(GuidedView, TheReceiverOutputComesFromToml) {
+  // The test net has only pass_unum: asking for target_unum is a load-time error naming it.
+  const std::string msg = load_error([] { Guided g("receiver_guide.v1.txt", "guide_output = \"target_unum\""); });
+  EXPECT_NE(msg.find("target_unum"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("guide_predictor"), std::string::npos) << msg;
 }
 
 }  // namespace
