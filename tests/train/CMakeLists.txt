@@ -24,7 +24,8 @@ add_test(NAME train_quick
 set_tests_properties(train_quick PROPERTIES LABELS python FIXTURES_REQUIRED train_quick_data FIXTURES_SETUP train_quick_out TIMEOUT 600)
 
 # Parity: the C++ predictor's runtime (fullback-plugin eval-dnn) on the quick run's exported
-# Unum_FK net against PyTorch, 1,000 rows, 1e-5; the C++ tool reads the same schema, sorting, world.
+# Unum_FK net against PyTorch (float64), 1,000 rows: probabilities 1e-5, regressions 2e-5 relative;
+# the C++ tool reads the same schema, sorting, world.
 add_test(NAME train_parity
   COMMAND ${FULLBACK_PYTHON3} -m fullback_train.parity ${quick}/out/runs/wm-unum_fk ${quick}/data
           --plugin-tool $<TARGET_FILE:fullback-plugin> --rows 1000 --tol 1e-5

@@ -1,5 +1,6 @@
 """Parity of an exported net: the C++ predictor's runtime (fullback-plugin eval-dnn), loading
-the run's model.txt, against PyTorch on the run's own trained net, for N input rows of the
+the run's model.txt, against PyTorch on the run's own trained net (in float64: the value both
+float32 implementations approximate), for N input rows of the
 dataset in the run's sorting (filled up with column-shuffled rows when the dataset is small).
 
     python3 -m fullback_train.parity RUN_DIR DATA --plugin-tool build/bin/fullback-plugin
@@ -18,10 +19,22 @@ import numpy as np
 from .pipeline import load_trained
 
 
-def torch_outputs(trained, x):
+def exact_outputs(trained, x):
+    """The trained net's last layer in float64: the value both float32 implementations (PyTorch's
+    and the C++ runtime's) approximate, each with its own summation order."""
+    import copy
+    import torch
+    u = trained.inputs.used
+    z = (np.nan_to_num(np.asarray(x, np.float64)[:, u]) - trained.inputs.shift[u]) * trained.inputs.scale[u]
+    net = copy.deepcopy(trained.net).double().eval()
+    with torch.no_grad():
+        return net(torch.from_numpy(z)).numpy()
+
+
+def torch_outputs(trained, x, exact=True):
     """Every output in the file's order, transformed as the file says (softmax per class head,
-    raw units for the regressions)."""
-    raw = trained.outputs(x).astype(np.float64)
+    raw units for the regressions); `exact`: from the float64 net, else PyTorch's float32."""
+    raw = exact_outputs(trained, x) if exact else trained.outputs(x).astype(np.float64)
     cols = []
     for h in trained.heads:
         s = raw[:, h.offset:h.offset + h.size]
@@ -53,9 +66,11 @@ def main(argv=None):
     p.add_argument("--plugin-tool", required=True, help="the fullback-plugin binary (eval-dnn, info)")
     p.add_argument("--rows", type=int, default=1000)
     p.add_argument("--tol", type=float, default=1e-5, help="class probabilities: |cpp - torch| <= tol")
-    p.add_argument("--reg-tol", type=float, default=1e-4,
-                   help="regression outputs (metres, m/cycle, cos/sin): |cpp - torch| <= reg-tol * max(1, |torch|); "
-                        "float32 sums of ~1,000 inputs scaled to metres do not hold 1e-5")
+    p.add_argument("--reg-tol", type=float, default=2e-5,
+                   help="regression outputs (metres, m/cycle, cos/sin): |cpp - exact| <= reg-tol * max(1, |exact|); "
+                        "the shipped net's float32 target x is 1.1e-5 from the float64 value")
+    p.add_argument("--float32-reference", action="store_true",
+                   help="compare with PyTorch's float32 outputs instead of the float64 net")
     args = p.parse_args(argv)
     from .source import DatasetSource
 
@@ -65,7 +80,7 @@ def main(argv=None):
     trained = load_trained(os.path.join(args.run, "trained.pt"))
     data = DatasetSource(args.data).load(result["sorting"], result["world"])
     x = parity_rows(data.features, args.rows)
-    expected = torch_outputs(trained, x)
+    expected = torch_outputs(trained, x, exact=not args.float32_reference)
 
     info = subprocess.run([args.plugin_tool, "info", model], capture_output=True, text=True)
     if info.returncode != 0:
@@ -90,14 +105,17 @@ def main(argv=None):
         return 1
     err = np.abs(got - expected) / np.maximum(1.0, np.abs(expected))
     limit = np.zeros(expected.shape[1])
+    is_class = np.zeros(expected.shape[1], bool)
     for h in trained.heads:
         limit[h.offset:h.offset + h.size] = args.tol if h.kind == "class" else args.reg_tol
+        is_class[h.offset:h.offset + h.size] = h.kind == "class"
+    worst_of = lambda cols: f"{err[:, cols].max():.3g}" if cols.any() else "n/a"
     worst = np.unravel_index(np.argmax(err), err.shape)
     same_class = all((got[:, h.offset:h.offset + h.size].argmax(1) == expected[:, h.offset:h.offset + h.size].argmax(1)).all()
                      for h in trained.heads if h.kind == "class")
     print(f"parity: {len(x)} rows x {expected.shape[1]} outputs, sorting {result['sorting']}, world {result['world']}: "
-          f"max error {err.max():.3g} (row {worst[0]}, output {worst[1]}); class outputs {err[:, limit == args.tol].max():.3g} "
-          f"(tolerance {args.tol:g}), regression outputs {err[:, limit != args.tol].max():.3g} (tolerance {args.reg_tol:g}); "
+          f"max error {err.max():.3g} (row {worst[0]}, output {worst[1]}); class outputs {worst_of(is_class)} "
+          f"(tolerance {args.tol:g}), regression outputs {worst_of(~is_class)} (tolerance {args.reg_tol:g}); "
           f"same predicted classes: {same_class}")
     return 0 if (err <= limit).all() else 1
 
