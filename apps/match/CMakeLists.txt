@@ -6,7 +6,7 @@ target_link_libraries(fullback_match PUBLIC Threads::Threads PRIVATE fullback_wa
 
 add_executable(fullback-match src/main.cpp)
 target_compile_definitions(fullback-match PRIVATE FULLBACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(fullback-match PRIVATE fullback_match fullback_replay fullback_warnings)
+target_link_libraries(fullback-match PRIVATE fullback_match fullback_analysis fullback_replay fullback_warnings)
 # What each task of a Slurm array job runs (--backend slurm); it lives next to fullback-match.
 add_executable(fullback-match-task src/task_main.cpp)
 target_link_libraries(fullback-match-task PRIVATE fullback_match fullback_warnings)

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include <fullback/analysis/analysis_report.h>
 #include <fullback/match/match_report.h>
 #include <fullback/match/match_runner.h>
 #include <fullback/replay/match_replays.h>
@@ -42,6 +43,8 @@ options:
   --plot-script PATH    goal-distribution plotter (default: tools/plot_goals.py next to the source)
   --no-replay           no replay page per match (default: OUT/match_N/match_N.html, linked
                         from summary.md with each goal's cycle, match_N.html#t=CYCLE)
+  --no-analysis         no match analysis (default: OUT/match_N/analysis.md and .json per match,
+                        OUT/analysis.md and .json over the series; see docs/match.md)
   -h, --help            this text
 )";
 
@@ -68,6 +71,7 @@ int main(int argc, char** argv) {
   cfg.server = "fullback-sim";
   std::string plot_script = FULLBACK_SOURCE_DIR "/tools/plot_goals.py";
   bool replays = true;
+  bool analysis = true;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
     auto value = [&](const char* what) -> std::string {
@@ -113,6 +117,7 @@ int main(int argc, char** argv) {
     else if (a == "--out") cfg.out_dir = value("--out");
     else if (a == "--plot-script") plot_script = value("--plot-script");
     else if (a == "--no-replay") replays = false;
+    else if (a == "--no-analysis") analysis = false;
     else if (a == "--shot-margin") {
       const std::string v = value("--shot-margin");
       char* end = nullptr;
@@ -151,14 +156,37 @@ int main(int argc, char** argv) {
       if (!pages.back().error.empty()) std::fprintf(stderr, "fullback-match: replay: %s\n", pages.back().error.c_str());
     }
   }
+  // How each match was played, and the series' sums, from the game logs.
+  std::vector<fullback::analysis::SeriesEntry> analysed;
+  if (analysis) {
+    fullback::analysis::AnalysisOptions options;
+    options.shots = cfg.shots;
+    for (const auto& r : results) {
+      const std::string name = "match_" + std::to_string(r.index);
+      const std::filesystem::path rcg = out / name / (name + ".rcg");
+      if (!r.valid || !std::filesystem::exists(rcg)) continue;
+      fullback::analysis::SeriesEntry e{r.index, r.under_test_on_right, fullback::analysis::analyse_rcg(rcg.string(), options)};
+      std::ofstream md(out / name / "analysis.md");
+      fullback::analysis::write_match_markdown(md, e.analysis, e.under_test_on_right ? 1 : 0);
+      std::ofstream json(out / name / "analysis.json");
+      fullback::analysis::write_match_json(json, e.analysis);
+      analysed.push_back(std::move(e));
+    }
+    std::ofstream md(out / "analysis.md");
+    fullback::analysis::write_series_markdown(md, analysed, cfg.left_name, cfg.right_name);
+    std::ofstream json(out / "analysis.json");
+    fullback::analysis::write_series_json(json, analysed);
+  }
   {
     std::ofstream json(out / "summary.json");
     fullback::match::write_json(json, info, summary, results);
     std::ofstream md(out / "summary.md");
     fullback::match::write_markdown(md, info, summary);
     fullback::replay::write_replay_links(md, pages, out);
+    if (analysis) md << "\nHow the matches were played (possession, passes, shots, how each goal came): [analysis.md](analysis.md).\n";
   }
   std::cout << "reports: " << (out / "summary.json").string() << ", " << (out / "summary.md").string() << '\n';
+  if (analysis) std::cout << "analysis: " << (out / "analysis.md").string() << " (" << analysed.size() << " matches)\n";
   if (!pages.empty()) std::cout << "replays: " << (out / "match_N" / "match_N.html").string() << " (linked from summary.md)\n";
   if (std::filesystem::exists(plot_script) && std::filesystem::exists("/usr/bin/python3")) {
     const std::string cmd = "/usr/bin/python3 '" + plot_script + "' '" + (out / "summary.json").string() + "' '" +

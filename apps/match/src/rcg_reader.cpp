@@ -147,6 +147,7 @@ bool RcgParser::parse_server_param(std::string_view line) {
   find_param(line, "goal_width", p.goal_width);
   find_param(line, "player_size", p.player_size);
   find_param(line, "kickable_margin", p.kickable_margin);
+  find_param(line, "stamina_max", p.stamina_max);
   // A decay outside (0,1) would make every free-path sum meaningless.
   if (!(p.ball_decay > 0 && p.ball_decay < 1) || !(p.goal_width > 0)) return false;
   params_ = p;

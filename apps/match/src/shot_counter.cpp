@@ -39,6 +39,7 @@ double ShotCounter::kickable_area(int type) const {
 
 void ShotCounter::kick_event(int slot, const RcgShow& before, const RcgShow& after) {
   ++stats_.kicks;
+  on_kick(slot, before, after);
   const double dir = side_index(slot) == 0 ? 1.0 : -1.0;
   const double decay = params_.ball_decay;
   const double vx = after.ball_vx / decay, vy = after.ball_vy / decay;  // the kick's first step

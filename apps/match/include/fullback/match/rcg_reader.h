@@ -20,6 +20,7 @@ struct RcgParams {
   double goal_width = 14.02;
   double player_size = 0.3;      ///< default type; heterogeneous types override
   double kickable_margin = 0.7;  ///< default type
+  double stamina_max = 8000;
 };
 
 /// One heterogeneous player type: the sizes that make its kickable area, and the two numbers a

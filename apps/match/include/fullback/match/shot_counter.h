@@ -78,6 +78,8 @@ class ShotCounter : public RcgHandler {
   const ShotStats& stats() const { return stats_; }
 
  protected:
+  /// Called for each kick event (shows `before` -> `after`), before on_shot for the same kick.
+  virtual void on_kick(int /*slot*/, const RcgShow& /*before*/, const RcgShow& /*after*/) {}
   /// Called for each new shot (not for a repeated kick of the same shot).
   virtual void on_shot(const ShotEvent& /*shot*/) {}
 

@@ -1,0 +1,4 @@
+add_executable(analysis_test match_analysis_test.cpp analysis_report_test.cpp)
+target_link_libraries(analysis_test PRIVATE fullback_analysis fullback_warnings GTest::gtest_main)
+target_compile_definitions(analysis_test PRIVATE FULLBACK_MATCH_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/match")
+gtest_discover_tests(analysis_test)
