@@ -147,6 +147,10 @@ TEST(MatchAnalysis, CountsOffsidesCatchesAndOutOfPlayPasses) {
   m.hold();
   m.playmode("goalie_catch_ball_r");
   m.hold();
+  m.playmode("back_pass_l");
+  m.hold();
+  m.playmode("foul_charge_r");
+  m.hold();
   const MatchAnalysis a = analyse_rcg_text(m.rcg.text());
   ASSERT_TRUE(a.ok);
   EXPECT_EQ(a.side[0].passes, 1);
@@ -155,6 +159,23 @@ TEST(MatchAnalysis, CountsOffsidesCatchesAndOutOfPlayPasses) {
   EXPECT_EQ(a.side[0].offsides, 1);
   EXPECT_EQ(a.side[1].offsides, 0);
   EXPECT_EQ(a.side[1].goalie_catches, 1);
+  EXPECT_EQ(a.side[0].fouls, 1);
+  EXPECT_EQ(a.side[1].fouls, 1);
+}
+
+TEST(MatchAnalysis, MeasuresHowLongAPlayerKeepsTheBall) {
+  StagedMatch m;
+  m.add('l', 8, 0.5, 0);  // 0.5 m from the ball: within his kickable area
+  m.add('r', 6, 6, 0);
+  m.place_ball(0, 0);
+  m.playmode("play_on");
+  for (int i = 0; i < 30; ++i) m.hold();
+  m.rcg.players[0].x = 5.5;  // he leaves it; their 6 is nearer, but not within reach
+  for (int i = 0; i < 5; ++i) m.hold();
+  const MatchAnalysis a = analyse_rcg_text(m.rcg.text());
+  EXPECT_EQ(a.side[0].control_cycles, 30);
+  EXPECT_EQ(a.side[0].longest_control, 30);
+  EXPECT_EQ(a.side[1].control_cycles, 0);
 }
 
 TEST(MatchAnalysis, StaminaIsSampledPerSpan) {

@@ -73,6 +73,9 @@ void add_team(TeamTotals& t, const SideStats& s, const MatchAnalysis& a, int sid
   t.dribbles += s.dribbles;
   t.dribble_metres += s.dribble_metres;
   t.offsides += s.offsides;
+  t.fouls += s.fouls;
+  t.control_share_sum += a.play_on_cycles > 0 ? static_cast<double>(s.control_cycles) / a.play_on_cycles : 0;
+  t.longest_control = std::max(t.longest_control, s.longest_control);
   t.goalie_catches += s.goalie_catches;
   t.possession_sum += s.possession;
   const int thirds = s.ball_in_third[0] + s.ball_in_third[1] + s.ball_in_third[2];
@@ -109,6 +112,8 @@ void team_rows(std::ostream& out, const TeamTotals& u, const TeamTotals& t, cons
   row("shots (on target)", per(u.shots, n) + " (" + per(u.shots_on_target, n) + ")",
       per(t.shots, n) + " (" + per(t.shots_on_target, n) + ")");
   row("possession (play on)", pct(u.possession_sum / n), pct(t.possession_sum / n));
+  row("ball at a player's feet (play on)", pct(u.control_share_sum / n), pct(t.control_share_sum / n));
+  row("longest hold by one player (cycles)", std::to_string(u.longest_control), std::to_string(t.longest_control));
   row("passes", per(u.passes, n), per(t.passes, n));
   row("pass success", pct_of(u.passes_completed, u.passes), pct_of(t.passes_completed, t.passes));
   row("passes cut out", per(u.passes_intercepted, n), per(t.passes_intercepted, n));
@@ -118,6 +123,7 @@ void team_rows(std::ostream& out, const TeamTotals& u, const TeamTotals& t, cons
   row("dribbles (m)", per(u.dribbles, n) + " (" + per(u.dribble_metres, n) + ")",
       per(t.dribbles, n) + " (" + per(t.dribble_metres, n) + ")");
   row("offside calls against", per(u.offsides, n), per(t.offsides, n));
+  row("fouls (free kicks given away)", per(u.fouls, n), per(t.fouls, n));
   row("goalie catches", per(u.goalie_catches, n), per(t.goalie_catches, n));
   row("ball in own / middle / attacking third",
       pct(u.third_share_sum[0] / n) + " / " + pct(u.third_share_sum[1] / n) + " / " + pct(u.third_share_sum[2] / n),
@@ -178,7 +184,9 @@ void side_json(std::ostream& out, const SideStats& s) {
       << ", \"tackles_won\": " << s.tackles_won << ", \"dribbles\": " << s.dribbles
       << ", \"dribble_metres\": " << fmt("%.1f", s.dribble_metres) << ", \"shots\": " << s.shots
       << ", \"shots_on_target\": " << s.shots_on_target << ", \"offsides\": " << s.offsides
-      << ", \"goalie_catches\": " << s.goalie_catches << ", \"ball_in_third\": [" << s.ball_in_third[0] << ", "
+      << ", \"goalie_catches\": " << s.goalie_catches << ", \"fouls\": " << s.fouls
+      << ", \"control_cycles\": " << s.control_cycles << ", \"longest_control\": " << s.longest_control
+      << ", \"ball_in_third\": [" << s.ball_in_third[0] << ", "
       << s.ball_in_third[1] << ", " << s.ball_in_third[2] << "], \"shot_list\": [";
   for (std::size_t i = 0; i < s.shot_list.size(); ++i) {
     const ShotRecord& r = s.shot_list[i];
@@ -218,7 +226,8 @@ void totals_json(std::ostream& out, const TeamTotals& t) {
       << ", \"passes_completed\": " << t.passes_completed << ", \"passes_intercepted\": " << t.passes_intercepted
       << ", \"passes_out\": " << t.passes_out << ", \"interceptions\": " << t.interceptions
       << ", \"tackles_won\": " << t.tackles_won << ", \"dribbles\": " << t.dribbles << ", \"offsides\": " << t.offsides
-      << ", \"goalie_catches\": " << t.goalie_catches << ", \"possession\": " << fmt("%.4f", t.possession_sum / n)
+      << ", \"goalie_catches\": " << t.goalie_catches << ", \"fouls\": " << t.fouls
+      << ", \"control_share\": " << fmt("%.4f", t.control_share_sum / n) << ", \"possession\": " << fmt("%.4f", t.possession_sum / n)
       << ", \"shot_bands\": [";
   for (int b = 0; b < 4; ++b)
     out << (b ? ", " : "") << "{\"band\": " << json_string(kBands[b]) << ", \"shots\": " << t.band_shots[b]

@@ -77,6 +77,9 @@ class Analyser final : public match::ShotCounter {
     const int s = mode_side(mode);
     if (starts_with(mode, "offside_") && s >= 0) ++out_.side[s].offsides;
     if (starts_with(mode, "goalie_catch_ball_") && s >= 0) ++out_.side[s].goalie_catches;
+    if (s >= 0 && (starts_with(mode, "foul_") || starts_with(mode, "back_pass_") || starts_with(mode, "free_kick_fault_") ||
+                   starts_with(mode, "catch_fault_") || starts_with(mode, "illegal_defense_")))
+      ++out_.side[s].fouls;
     if ((mode == "goal_l" || mode == "goal_r") && !(prev_goal_mode_ == mode && time == prev_goal_time_)) {
       record_goal(time, mode == "goal_l" ? 0 : 1);
       prev_goal_mode_.assign(mode);
@@ -94,6 +97,7 @@ class Analyser final : public match::ShotCounter {
       close_run();
       have_last_ = false;
       stopped_ = true;
+      control_slot_ = -1;
     }
     mode_.assign(mode);
   }
@@ -104,6 +108,7 @@ class Analyser final : public match::ShotCounter {
     if (mode_ == "play_on") {
       ++out_.play_on_cycles;
       if (have_last_) ++out_.side[side_index(last().slot)].play_on_cycles_in_possession;
+      count_control(show);
       for (int s = 0; s < 2; ++s) {
         const double x = frame(s, show.ball_x, show.ball_y).x;
         ++out_.side[s].ball_in_third[x < -17.5 ? 0 : x < 17.5 ? 1 : 2];
@@ -204,6 +209,27 @@ class Analyser final : public match::ShotCounter {
 
  private:
   const Touch& last() const { return history_.back(); }
+
+  /// The player nearest the ball, if it is within his kickable reach: his side controls the ball.
+  void count_control(const RcgShow& show) {
+    int best = -1;
+    double best_d = 0;
+    for (int i = 0; i < RcgShow::kSlots; ++i) {
+      const RcgPlayer& p = show.players[i];
+      if (!p.present || p.state == 0) continue;
+      const double d = std::hypot(p.x - show.ball_x, p.y - show.ball_y);
+      if (best < 0 || d < best_d) best = i, best_d = d;
+    }
+    if (best < 0 || best_d > kickable_area(show.players[best].type)) {
+      control_slot_ = -1;
+      return;
+    }
+    SideStats& s = out_.side[side_index(best)];
+    ++s.control_cycles;
+    control_run_ = best == control_slot_ ? control_run_ + 1 : 1;
+    control_slot_ = best;
+    s.longest_control = std::max(s.longest_control, control_run_);
+  }
 
   void close_run() {
     if (run_touches_ >= 2) {
@@ -374,6 +400,7 @@ class Analyser final : public match::ShotCounter {
   int run_slot_ = 0, run_touches_ = 0;
   double run_metres_ = 0;
   int stamina_bucket_ = -1;
+  int control_slot_ = -1, control_run_ = 0;
   std::array<StaminaAcc, 2> acc_{};
 };
 

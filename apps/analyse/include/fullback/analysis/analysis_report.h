@@ -23,7 +23,9 @@ struct TeamTotals {
   int matches = 0;
   int goals = 0, shots = 0, shots_on_target = 0;
   int passes = 0, passes_completed = 0, passes_intercepted = 0, passes_out = 0;
-  int interceptions = 0, tackles_won = 0, dribbles = 0, offsides = 0, goalie_catches = 0;
+  int interceptions = 0, tackles_won = 0, dribbles = 0, offsides = 0, goalie_catches = 0, fouls = 0;
+  double control_share_sum = 0;           ///< of the per-match shares of play-on with the ball at a player's feet
+  int longest_control = 0;                ///< the series' longest hold by one player (cycles)
   double dribble_metres = 0;
   double possession_sum = 0;              ///< of the per-match shares
   std::array<double, 3> third_share_sum{};  ///< per-match share of play-on in own/middle/attacking third

@@ -85,6 +85,8 @@ struct SideStats {
   int goals = 0;
   int play_on_cycles_in_possession = 0;  ///< play-on cycles after this side's kick (last touch)
   double possession = 0;                 ///< share of the play-on cycles with a last touch
+  int control_cycles = 0;                ///< play-on cycles with the ball in this side's kickable reach (nearest player)
+  int longest_control = 0;               ///< longest run of such cycles by one player (a holder the other side leaves alone)
   int kicks = 0;
   int passes = 0;              ///< attempts: completed + intercepted + out
   int passes_completed = 0;
@@ -98,6 +100,7 @@ struct SideStats {
   int shots = 0, shots_on_target = 0;
   std::vector<ShotRecord> shot_list;
   int offsides = 0;            ///< offside calls against this side
+  int fouls = 0;               ///< free kicks given away: foul_*, back_pass_*, free_kick_fault_*, catch_fault_*, illegal_defense_*
   int goalie_catches = 0;
   std::array<int, 3> ball_in_third{};  ///< play-on cycles with the ball in its own, middle, attacking third
   std::vector<StaminaSample> stamina;

@@ -78,6 +78,8 @@ class ShotCounter : public RcgHandler {
   const ShotStats& stats() const { return stats_; }
 
  protected:
+  /// player_size + ball_size + kickable_margin of a heterogeneous type (the default type's if unknown).
+  double kickable_area(int type) const;
   /// Called for each kick event (shows `before` -> `after`), before on_shot for the same kick.
   virtual void on_kick(int /*slot*/, const RcgShow& /*before*/, const RcgShow& /*after*/) {}
   /// Called for each new shot (not for a repeated kick of the same shot).
@@ -86,7 +88,6 @@ class ShotCounter : public RcgHandler {
  private:
   enum class Mode : unsigned char { Playable, Stopped, GoalLeft, GoalRight };
 
-  double kickable_area(int type) const;
   void kick_event(int slot, const RcgShow& before, const RcgShow& after);
 
   ShotOptions opt_;
