@@ -46,6 +46,8 @@ class FormationMove final : public MoveBehaviour {
       ParamSpec{"mark_max_x", "double", "0", "mark only opponents with x below this"},
       ParamSpec{"goalie_dist", "double", "3.0", "goalie: metres from the goal centre towards the ball"},
       ParamSpec{"goalie_catch_probability", "double", "0.9", "goalie: catch when at least this likely"},
+      ParamSpec{"goalie_save", "bool", "true", "goalie: a ball on its way into our goal is met at the first point of its path he can reach"},
+      ParamSpec{"goalie_save_min_speed", "double", "1.0", "goalie: ... when it is at least this fast (m/cycle)"},
   };
 
   FormationMove(const PluginContext&, const Params& p)
@@ -72,7 +74,9 @@ class FormationMove final : public MoveBehaviour {
         mark_dist_(p.get<double>("mark_dist", {.min = 0.5, .max = 10, .fallback = 1.5})),
         mark_max_x_(p.get<double>("mark_max_x", {.min = -52.5, .max = 52.5, .fallback = 0})),
         goalie_dist_(p.get<double>("goalie_dist", {.min = 0.5, .max = 5.5, .fallback = 3.0})),
-        catch_prob_(p.get<double>("goalie_catch_probability", {.min = 0, .max = 1, .fallback = 0.9})) {}
+        catch_prob_(p.get<double>("goalie_catch_probability", {.min = 0, .max = 1, .fallback = 0.9})),
+        save_(p.get<bool>("goalie_save", {.fallback = true})),
+        save_min_speed_(p.get<double>("goalie_save_min_speed", {.min = 0, .max = 3, .fallback = 1.0})) {}
 
   void decide(const WorldView& w, Actions& act) override {
     const WorldState& ws = w.state();
@@ -169,6 +173,7 @@ class FormationMove final : public MoveBehaviour {
     if (w.is_play_on() || w.is_penalty_mode()) {
       CommandSet tmp;
       if (skills::goalie_catch(ws, {.min_probability = catch_prob_}, tmp).ok && skills::forward_body(tmp, act)) return;
+      if (save_ && w.is_play_on() && save(w, act)) return;
       const int self = table_.self_steps();
       const int theirs = table_.their_steps();
       if (intercept_ && self >= 0 && self_fastest_teammate(w) && (theirs < 0 || self <= theirs) &&
@@ -183,6 +188,21 @@ class FormationMove final : public MoveBehaviour {
     const ServerParams& sp = w.server_params();
     const Vec2 spot = formation::goalie_point(ball_pos, w.our_goal(), goalie_dist_, sp.goal_width * 0.5 - 0.5);
     if (!go(ws, act, spot, 0.5, power_)) act.turn_to(ball_pos);
+  }
+
+  /// A shot on our goal: run at full power to where its path first comes within catching reach
+  /// (the positioning spot follows the ball too slowly for a shot; the intercept table wants
+  /// the ball at the feet, not in the hands).
+  bool save(const WorldView& w, Actions& act) {
+    const BallInfo& b = w.ball();
+    if (!b.pos_valid() || b.vel_count > 2 || b.vel.length() < save_min_speed_) return false;
+    const ServerParams& sp = w.server_params();
+    const double speed = std::min(w.self_type().player_speed_max, 1.0) * 0.9;
+    const formation::SaveTarget t = formation::save_target(b.pos, b.vel, sp.ball_decay, w.self().pos, speed,
+                                                           sp.catchable_area_l, w.our_goal().x, sp.goal_width * 0.5);
+    if (!t.on_goal) return false;
+    if (!go(w.state(), act, t.point, 0.3, 100.0)) act.turn_to(b.pos);
+    return true;
   }
 
   void go_home(const WorldView& w, Actions& act, Situation sit, Vec2 ball_pos) {
@@ -280,6 +300,8 @@ class FormationMove final : public MoveBehaviour {
   bool mark_;
   double mark_radius_, mark_dist_, mark_max_x_;
   double goalie_dist_, catch_prob_;
+  bool save_;
+  double save_min_speed_;
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // Small geometric rules of the formation move plugin, kept apart so tests can check them.
 #include <algorithm>
+#include <cmath>
 
 #include <fullback/sdk/geom/vector2.h>
 
@@ -23,6 +24,51 @@ inline Vec2 goalie_point(Vec2 ball, Vec2 goal_centre, double dist, double goal_h
   p.x = std::clamp(p.x, goal_centre.x + 0.5, goal_centre.x + area_depth);
   p.y = std::clamp(p.y, -goal_half_width, goal_half_width);
   return p;
+}
+
+/// A ball on its way into our goal and where the goalie meets it.
+struct SaveTarget {
+  bool on_goal = false;  ///< the free ball crosses our goal line between the posts (+ margin)
+  bool in_time = false;  ///< the goalie gets within reach of it before it crosses
+  Vec2 point;            ///< where to run: the first reachable point of its path, else where it crosses
+  int ball_steps = 0;    ///< cycles until the ball is there
+};
+
+/// Follows the free ball (velocity times `decay` each cycle) for up to `max_steps` cycles. When it
+/// crosses our goal line (x = goal_x, we defend -x) with |y| <= goal_half_width + margin, the
+/// goalie meets it at the first point of its path he can get within `reach` of (his catch
+/// reach), allowing one cycle to turn and `speed` metres a cycle after; when no point is in
+/// time, at the crossing itself (a last stretch for it).
+inline SaveTarget save_target(Vec2 ball, Vec2 vel, double decay, Vec2 goalie, double speed, double reach, double goal_x,
+                              double goal_half_width, double margin = 0.5, int max_steps = 30) {
+  SaveTarget t;
+  Vec2 p = ball, v = vel;
+  for (int n = 1; n <= max_steps; ++n) {
+    const Vec2 next = p + v;
+    if (next.x <= goal_x) {
+      const double share = (p.x - goal_x) / std::max(1e-9, p.x - next.x);
+      const double y = p.y + (next.y - p.y) * share;
+      if (std::abs(y) > goal_half_width + margin) return t;
+      t.on_goal = true;
+      if (!t.in_time) {
+        t.point = {goal_x + 0.3, std::clamp(y, -goal_half_width, goal_half_width)};
+        t.ball_steps = n;
+      }
+      return t;
+    }
+    p = next;
+    v = v * decay;
+    if (!t.in_time) {
+      const double need = goalie.dist(p) - reach;
+      const double cycles = need <= 0 ? 0.0 : 1.0 + need / std::max(0.1, speed);
+      if (cycles <= n) {
+        t.in_time = true;
+        t.point = p;
+        t.ball_steps = n;
+      }
+    }
+  }
+  return t;  // still rolling after max_steps: not a shot
 }
 
 /// Dash power for positioning: the full power when urgent or rested; `low_power` when the

@@ -115,6 +115,34 @@ TEST(FormationMove, GoalieStandsBetweenBallAndGoal) {
   EXPECT_LT(angle_diff_deg(dash_heading(s, *dash), to_spot), 20.0);
 }
 
+TEST(FormationMove, GoalieRunsToMeetAShotOnGoal) {
+  // A helios-base goal in our frame: a 2.6 m/cycle shot from 13 m at the near post while the
+  // goalie stands 3 m out in the middle. It must run (full power) to the first point of the
+  // ball's path within its catch reach, not edge along its positioning spot.
+  const Vec2 ball{-39.3, 0.8}, vel{-2.47, 0.83}, from{-49.5, -0.2};
+  const auto t = formation::save_target(ball, vel, 0.94, from, 0.9, 1.2, -52.5, 7.01);
+  ASSERT_TRUE(t.on_goal);
+  ASSERT_TRUE(t.in_time);
+  EXPECT_GT(t.point.y, 2.0);
+  EXPECT_GT(t.point.x, -52.5);
+  const double to_point = (t.point - from).dir_deg();
+  const auto s = Scenario{}.self(1, from, to_point).goalie().ball(ball, vel).opponent(9, {-38.5, 0.5}).teammate(4, {-45, -8});
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  const auto* dash = std::get_if<Dash>(&d.commands.body);
+  ASSERT_NE(dash, nullptr);
+  EXPECT_GT(dash->power, 90.0);
+  EXPECT_LT(angle_diff_deg(dash_heading(s, *dash), to_point), 20.0);
+  // Too far for him: he still goes for where it crosses the line, inside the posts.
+  const auto late = formation::save_target({-45, 0}, {-2.5, 2.0}, 0.94, {-50, -6}, 0.9, 1.2, -52.5, 7.01);
+  ASSERT_TRUE(late.on_goal);
+  EXPECT_FALSE(late.in_time);
+  EXPECT_LE(late.point.y, 7.01);
+  EXPECT_NEAR(late.point.x, -52.2, 1e-9);
+  // Wide of the post, or rolling away from the goal: not a shot on goal.
+  EXPECT_FALSE(formation::save_target(ball, {-2.47, 2.2}, 0.94, from, 0.9, 1.2, -52.5, 7.01).on_goal);
+  EXPECT_FALSE(formation::save_target(ball, {1.0, 0}, 0.94, from, 0.9, 1.2, -52.5, 7.01).on_goal);
+}
+
 TEST(FormationMove, GoalieTakesOurGoalKickWhenNearest) {
   // Our goal kick, ball at the goal area corner ahead of the goalie: it walks there; with a
   // teammate nearer the ball, it stays on its line instead (turning to the ball).
