@@ -28,6 +28,7 @@ class FormationMove final : public MoveBehaviour {
       ParamSpec{"block", "bool", "true", "the nearest defender blocks an opponent that controls the ball"},
       ParamSpec{"block_dist", "double", "2.0", "block point: metres from the threat towards our goal"},
       ParamSpec{"press_dist", "double", "3.0", "a blocker this close to the threat goes for the ball"},
+      ParamSpec{"chase_dist", "double", "8.0", "the nearest teammate behind a dribbler presses it from this close (0: off)"},
       ParamSpec{"block_max_x", "double", "10", "block only threats with x below this"},
       ParamSpec{"tackle_probability", "double", "0.8", "tackle while blocking when at least this likely"},
       ParamSpec{"dash_power", "double", "100", "dash power when rested or urgent"},
@@ -57,6 +58,7 @@ class FormationMove final : public MoveBehaviour {
         block_(p.get<bool>("block", {.fallback = true})),
         block_dist_(p.get<double>("block_dist", {.min = 0.3, .max = 20, .fallback = 2.0})),
         press_dist_(p.get<double>("press_dist", {.min = 0, .max = 20, .fallback = 3.0})),
+        chase_dist_(p.get<double>("chase_dist", {.min = 0, .max = 30, .fallback = 8.0})),
         block_max_x_(p.get<double>("block_max_x", {.min = -52.5, .max = 52.5, .fallback = 10})),
         tackle_prob_(p.get<double>("tackle_probability", {.min = 0, .max = 1, .fallback = 0.8})),
         power_(p.get<double>("dash_power", {.min = 0, .max = 100, .fallback = 100})),
@@ -152,8 +154,22 @@ class FormationMove final : public MoveBehaviour {
     const Vec2 threat = opp.ball_pos;
     if (threat.x > block_max_x_) return false;
     const double my_dist = w.self().pos.dist(threat);
-    for (const PlayerInfo& m : w.teammates())
-      if (!m.goalie && m.pos.dist(threat) < my_dist) return false;
+    const Vec2 spot = formation::block_point(threat, w.our_goal(), block_dist_);
+    switch (formation::defend_role(w.self().pos, teammate_spots(w), threat, spot, w.our_goal(), chase_dist_)) {
+      case formation::DefendRole::None: return false;
+      case formation::DefendRole::Chaser: {
+        // Behind the dribbler: press it from behind (tackle when likely), the blocker is in front.
+        const WorldState& ws = w.state();
+        CommandSet tmp;
+        if (w.self().tackle_probability >= tackle_prob_ && tackle_prob_ > 0 &&
+            skills::tackle(ws, w.their_goal(), {.min_probability = tackle_prob_}, tmp).ok && skills::forward_body(tmp, act))
+          return true;
+        if (run_intercept(ws, act)) return true;
+        if (!go(ws, act, threat, 0.5, power_)) act.turn_to(threat);
+        return true;
+      }
+      case formation::DefendRole::Blocker: break;
+    }
     const WorldState& ws = w.state();
     if (w.self().tackle_probability >= tackle_prob_ && tackle_prob_ > 0) {
       CommandSet tmp;
@@ -163,9 +179,16 @@ class FormationMove final : public MoveBehaviour {
     // Goal-side and close: challenge for the ball rather than wait for the dribbler.
     if (my_dist <= press_dist_ && w.self().pos.dist(w.our_goal()) < threat.dist(w.our_goal()) && run_intercept(ws, act))
       return true;
-    const Vec2 spot = formation::block_point(threat, w.our_goal(), block_dist_);
     if (!go(ws, act, spot, 0.5, power_)) act.turn_to(threat);
     return true;
+  }
+
+  /// Outfield teammates' positions (fixed buffer: no allocation per cycle).
+  const formation::Spots& teammate_spots(const WorldView& w) {
+    spots_.count = 0;
+    for (const PlayerInfo& m : w.teammates())
+      if (!m.goalie && spots_.count < formation::Spots::kMax) spots_.pos[static_cast<std::size_t>(spots_.count++)] = m.pos;
+    return spots_;
   }
 
   void goalie(const WorldView& w, Actions& act, Vec2 ball_pos) {
@@ -286,12 +309,13 @@ class FormationMove final : public MoveBehaviour {
   }
 
   FormationSet formations_;
+  formation::Spots spots_;
   skills::InterceptTable table_;
   formation::RestartTaker taker_;
   bool intercept_;
   int intercept_margin_;
   bool block_;
-  double block_dist_, press_dist_, block_max_x_, tackle_prob_;
+  double block_dist_, press_dist_, chase_dist_, block_max_x_, tackle_prob_;
   double power_, low_stamina_, low_power_, urgent_x_, tolerance_;
   double tolerance_rate_, max_tolerance_;
   bool capacity_saving_;

@@ -1,6 +1,7 @@
 #pragma once
 // Small geometric rules of the formation move plugin, kept apart so tests can check them.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <fullback/sdk/geom/vector2.h>
@@ -24,6 +25,44 @@ inline Vec2 goalie_point(Vec2 ball, Vec2 goal_centre, double dist, double goal_h
   p.x = std::clamp(p.x, goal_centre.x + 0.5, goal_centre.x + area_depth);
   p.y = std::clamp(p.y, -goal_half_width, goal_half_width);
   return p;
+}
+
+/// Outfield teammates' positions, in a fixed buffer.
+struct Spots {
+  static constexpr int kMax = 11;
+  std::array<Vec2, kMax> pos{};
+  int count = 0;
+};
+
+enum class DefendRole : unsigned char { None, Blocker, Chaser };
+
+/// Who stands up to an opponent with the ball at `threat`. The blocker is whoever of us gets to
+/// the block point `spot` first among those goal-side of the threat (nearer our goal than it: a
+/// nearer player behind the dribbler cannot get in front of it); with no one goal-side, the
+/// nearest. The nearest player to the threat, when he is not the blocker and within
+/// `chase_dist`, chases it from behind. `self` against his outfield `mates`.
+inline DefendRole defend_role(Vec2 self, const Spots& mates, Vec2 threat, Vec2 spot, Vec2 our_goal, double chase_dist) {
+  const double threat_goal = threat.dist(our_goal);
+  auto goal_side = [&](Vec2 p) { return p.dist(our_goal) < threat_goal; };
+  bool self_blocks = false;
+  bool any_goal_side = goal_side(self);
+  for (int i = 0; i < mates.count; ++i) any_goal_side = any_goal_side || goal_side(mates.pos[static_cast<std::size_t>(i)]);
+  if (any_goal_side) {
+    self_blocks = goal_side(self);
+    for (int i = 0; i < mates.count && self_blocks; ++i) {
+      const Vec2 m = mates.pos[static_cast<std::size_t>(i)];
+      if (goal_side(m) && m.dist(spot) < self.dist(spot)) self_blocks = false;
+    }
+  } else {
+    self_blocks = true;
+    for (int i = 0; i < mates.count && self_blocks; ++i)
+      if (mates.pos[static_cast<std::size_t>(i)].dist(threat) < self.dist(threat)) self_blocks = false;
+  }
+  if (self_blocks) return DefendRole::Blocker;
+  if (chase_dist <= 0 || self.dist(threat) > chase_dist) return DefendRole::None;
+  for (int i = 0; i < mates.count; ++i)
+    if (mates.pos[static_cast<std::size_t>(i)].dist(threat) < self.dist(threat)) return DefendRole::None;
+  return DefendRole::Chaser;
 }
 
 /// A ball on its way into our goal and where the goalie meets it.

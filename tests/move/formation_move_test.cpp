@@ -78,6 +78,48 @@ TEST(FormationMove, NearestDefenderBlocksADribblerHeadingToGoal) {
                angle_diff_deg(dash_heading(s, std::get<Dash>(d3.commands.body)), to_block) < 20.0);
 }
 
+TEST(FormationMove, AGoalSideDefenderBlocksADribblerThatBeatTheNearestOne) {
+  // A helios-base winger dribbles at (-20, 20) towards our goal; our 7 at (-17, 21) is nearest
+  // but behind him. Defender 2 at (-36, 14) is goal-side: he blocks, and 7 presses from behind.
+  const Vec2 threat{-20, 20}, goal{-52.5, 0};
+  const Vec2 spot = formation::block_point(threat, goal, 2.0);
+  formation::Spots others;
+  others.pos[0] = {-17, 21};
+  others.count = 1;
+  EXPECT_EQ(formation::defend_role({-36, 14}, others, threat, spot, goal, 8.0), formation::DefendRole::Blocker);
+  formation::Spots blocker;
+  blocker.pos[0] = {-36, 14};
+  blocker.count = 1;
+  EXPECT_EQ(formation::defend_role({-17, 21}, blocker, threat, spot, goal, 8.0), formation::DefendRole::Chaser);
+  EXPECT_EQ(formation::defend_role({-17, 21}, blocker, threat, spot, goal, 0.0), formation::DefendRole::None);
+  // No one goal-side: the nearest blocks, as before.
+  formation::Spots behind;
+  behind.pos[0] = {-10, 25};
+  behind.count = 1;
+  EXPECT_EQ(formation::defend_role({-17, 21}, behind, threat, spot, goal, 8.0), formation::DefendRole::Blocker);
+
+  // The plugin: number 2, facing the block point, runs there although 7 is nearer the dribbler.
+  const double to_block = (spot - Vec2{-36, 14}).dir_deg();
+  const auto s = Scenario{}.self(2, {-36, 14}, to_block).ball({-20.4, 20}, {-0.5, -0.2})
+                     .opponent(11, {-20, 20}, false, {-0.5, -0.2}).teammate(7, {-17, 21}).teammate(3, {-38, -5});
+  const auto d = testkit::run_decision(plugin(), params(), s);
+  const auto* dash = std::get_if<Dash>(&d.commands.body);
+  ASSERT_NE(dash, nullptr);
+  EXPECT_GT(dash->power, 80.0);
+  EXPECT_LT(angle_diff_deg(dash_heading(s, *dash), to_block), 20.0);
+  // Number 7 (midfielder, behind him) chases the dribbler rather than going home.
+  const double to_threat = (threat - Vec2{-17, 21}).dir_deg();
+  const auto s7 = Scenario{}.self(7, {-17, 21}, to_threat).ball({-20.4, 20}, {-0.5, -0.2})
+                      .opponent(11, {-20, 20}, false, {-0.5, -0.2}).teammate(2, {-36, 14}).teammate(3, {-38, -5});
+  const auto d7 = testkit::run_decision(plugin(), params("block_max_x = 25"), s7);
+  const auto* dash7 = std::get_if<Dash>(&d7.commands.body);
+  ASSERT_NE(dash7, nullptr);
+  EXPECT_LT(angle_diff_deg(dash_heading(s7, *dash7), to_threat), 30.0);
+  const auto d7off = testkit::run_decision(plugin(), params("block_max_x = 25\nchase_dist = 0"), s7);
+  const auto* dash7off = std::get_if<Dash>(&d7off.commands.body);
+  EXPECT_FALSE(dash7off && angle_diff_deg(dash_heading(s7, *dash7off), to_threat) < 30.0);
+}
+
 TEST(FormationMove, BlockerGoalSideAndCloseChallengesForTheBall) {
   // Number 3 already stands on the block point, facing the dribbler: it goes for the ball
   // (a dash) instead of waiting there (press_dist = 0: it only keeps facing the threat). The
@@ -274,7 +316,8 @@ TEST(FormationMove, RestartTakerLeavesItsOwnKickToATeammate) {
 }
 
 TEST(FormationMove, MarksTheFreeThreatNearItsHome) {
-  // Their ball: 9 has it at (-15, 0) and midfielder 6 blocks it. Opponent 10 waits free at
+  // Their ball: 9 has it at (-15, 0) and midfielder 6 blocks it (goal-side of it: a blocker
+  // behind it would leave the block to a defender). Opponent 10 waits free at
   // (-30, 8), near the home of back 4: 4 marks it, goal side and leaning towards the ball.
   const auto set = formation::FormationSet::load_file(kFile);
   const Vec2 home = set.of(formation::Situation::PlayOn).position(4, {-15, 0});
@@ -283,7 +326,7 @@ TEST(FormationMove, MarksTheFreeThreatNearItsHome) {
   ASSERT_LT(home.dist(opp), 10.0);
   ASSERT_GT(home.dist(mark), 3.0);
   const auto s = Scenario{}.self(4, home, (mark - home).dir_deg()).ball(ball).opponent(9, {-14.6, 0}).opponent(10, opp)
-                     .teammate(6, {-12, -3}).teammate(3, {-25, -6});
+                     .teammate(6, {-17, -2}).teammate(3, {-25, -6});
   const auto d = testkit::run_decision(plugin(), params(), s);
   const auto* dash = std::get_if<Dash>(&d.commands.body);
   ASSERT_NE(dash, nullptr) << "runs to the mark point";
