@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include <fullback/sdk/plugin.h>
+#include <fullback/sdk/skills/skills.h>
 
 namespace {
 
@@ -20,6 +21,8 @@ class StarterKick final : public KickBehaviour {
       ParamSpec{"pressure_dist", "double", "4", "an opponent this close means pressed (m)"},
       ParamSpec{"pass_speed", "double", "2.0", "first ball speed of a pass"},
       ParamSpec{"dribble_speed", "double", "0.7", "first ball speed of a dribble kick"},
+      ParamSpec{"goalie_catch", "bool", "false", "goalie: catch a kickable ball in play on inside the penalty area when an opponent is nearer to it than any teammate (not a back pass)"},
+      ParamSpec{"goalie_catch_probability", "double", "0.8", "... when at least this likely"},
   };
 
   StarterKick(const PluginContext&, const Params& p)
@@ -27,11 +30,20 @@ class StarterKick final : public KickBehaviour {
         shoot_speed_(p.get<double>("shoot_speed", {.min = 0.1, .max = 3.0, .fallback = 3.0})),
         pressure_dist_(p.get<double>("pressure_dist", {.min = 0, .max = 20, .fallback = 4})),
         pass_speed_(p.get<double>("pass_speed", {.min = 0.1, .max = 3.0, .fallback = 2.0})),
-        dribble_speed_(p.get<double>("dribble_speed", {.min = 0.1, .max = 3.0, .fallback = 0.7})) {}
+        dribble_speed_(p.get<double>("dribble_speed", {.min = 0.1, .max = 3.0, .fallback = 0.7})),
+        catch_(p.get<bool>("goalie_catch", {.fallback = false})),
+        catch_prob_(p.get<double>("goalie_catch_probability", {.min = 0, .max = 1, .fallback = 0.8})) {}
 
-  KickDecision decide(const WorldView& w, Actions&) override {
+  KickDecision decide(const WorldView& w, Actions& act) override {
     const Vec2 ball = w.ball().pos;
     KickDecision d;
+    if (catch_ && should_catch(w)) {
+      // A ball in the hands is safe; a clearance from the goal line under pressure was the
+      // first touch of a quarter of the goals helios-base scored against the default team.
+      CommandSet tmp;
+      if (skills::goalie_catch(w.state(), {.min_probability = catch_prob_}, tmp).ok && skills::forward_body(tmp, act))
+        return make(KickDescription::Hold, 0, ball, 0.0, ball);
+    }
     if (ball.dist(w.their_goal()) < shoot_dist_) {
       // Aim at the post farther from their goalie.
       const PlayerInfo* keeper = w.their_goalie();
@@ -98,7 +110,20 @@ class StarterKick final : public KickBehaviour {
     return best;
   }
 
+  /// Play on, goalie, ball in our penalty area and an opponent nearer to it than any outfield
+  /// teammate: the ball came from them (a teammate's back pass may not be caught).
+  static bool should_catch(const WorldView& w) {
+    if (!w.self().goalie || !w.is_play_on() || !skills::in_our_penalty_area(w.ball().pos)) return false;
+    double opp = 0;
+    if (!w.nearest_opponent_to(w.ball().pos, &opp)) return false;
+    for (const PlayerInfo& m : w.teammates())
+      if (!m.goalie && m.pos.dist(w.ball().pos) <= opp) return false;
+    return true;
+  }
+
   double shoot_dist_, shoot_speed_, pressure_dist_, pass_speed_, dribble_speed_;
+  bool catch_;
+  double catch_prob_;
 };
 
 }  // namespace

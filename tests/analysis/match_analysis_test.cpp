@@ -80,6 +80,8 @@ TEST(MatchAnalysis, RecordsHowTheGoalWasMade) {
   EXPECT_EQ(g.scorer, 9);
   EXPECT_EQ(g.won_by, "interception");
   EXPECT_NEAR(g.won_at.x, -5.0, 1.2);  // right's frame: log x ~ 5 mirrored
+  EXPECT_EQ(g.lost_by, 3);             // left 3's pass was cut out
+  EXPECT_NEAR(g.lost_at.x, 5.0, 1.5);
   EXPECT_EQ(g.passes, 1);
   EXPECT_EQ(g.finish, "through_ball");
   ASSERT_EQ(g.steps.size(), 3u);

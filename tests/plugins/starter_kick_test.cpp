@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <variant>
 
 #include <fullback/testkit/run_decision.h>
@@ -106,6 +107,28 @@ TEST(StarterKick, OwnRestartPassesOrKicksLongInsteadOfDribbling) {
   // On the right side the restart mode is *_r.
   s.side(Side::Right).play_mode(PlayMode::KickIn_r);
   EXPECT_EQ(testkit::run_decision(plugin(), {}, s).kick->category, Cat::Pass);
+}
+
+}  // namespace
+
+namespace {
+
+// The default goalie (goalie_catch = true) with a ball an opponent played into the box: it catches
+// rather than clearing from the goal line; a teammate's ball (a back pass) is still kicked.
+TEST(StarterKick, GoalieCatchesABallTheirPlayerSentInButNotABackPass) {
+  const auto p = testkit::params_for(plugin(), "pressure_dist = 20\ngoalie_catch = true");
+  const auto s = Scenario{}.self(1, {-50, 0}, 0.0).goalie().ball({-49.4, 0.2}, {-0.8, 0}).opponent(9, {-44, 1})
+                     .teammate(4, {-38, -6});
+  const auto d = testkit::run_decision(plugin(), p, s);
+  const auto* c = std::get_if<Catch>(&d.commands.body);
+  ASSERT_NE(c, nullptr) << d.commands.body.index();
+  EXPECT_LT(std::abs(c->dir), 30.0);
+  // Off (the starter team's default): it kicks.
+  EXPECT_TRUE(std::holds_alternative<Kick>(testkit::run_decision(plugin(), {}, s).commands.body));
+  // A teammate nearer the ball than any opponent: a back pass, kicked away.
+  const auto back = Scenario{}.self(1, {-50, 0}, 0.0).goalie().ball({-49.4, 0.2}, {-0.8, 0}).opponent(9, {-30, 1})
+                        .teammate(4, {-44, -1});
+  EXPECT_TRUE(std::holds_alternative<Kick>(testkit::run_decision(plugin(), p, back).commands.body));
 }
 
 }  // namespace

@@ -95,6 +95,7 @@ void add_team(TeamTotals& t, const SideStats& s, const MatchAnalysis& a, int sid
     ++t.goals_by_finish[g.finish];
     ++t.goals_by_won_by[g.won_by.substr(0, g.won_by.find(':'))];
     if (g.won_at.x > 0) ++t.goals_won_in_opponent_half;
+    if (g.lost_by > 0) ++t.conceder_lost_by[g.lost_by];
     t.defenders_goal_side_sum += g.defenders_goal_side;
     t.goalie_off_line_sum += g.goalie_off_line;
     t.nearest_defender_sum += g.nearest_defender;
@@ -150,6 +151,11 @@ void goal_origin_rows(std::ostream& out, const TeamTotals& scorer, const std::st
   for (const auto& [k, v] : scorer.goals_by_finish) out << "| " << k << " | " << v << " | " << pct_of(v, goals) << " |\n";
   out << "\n| ball won by | goals | share |\n|---|---|---|\n";
   for (const auto& [k, v] : scorer.goals_by_won_by) out << "| " << k << " | " << v << " | " << pct_of(v, goals) << " |\n";
+  if (!scorer.conceder_lost_by.empty()) {
+    out << "\nThe ball was lost (the other side's touch before the attack) by number:";
+    for (const auto& [u, v] : scorer.conceder_lost_by) out << " " << u << " x" << v;
+    out << ".\n";
+  }
   out << "\nAttack started in the half it attacked: " << scorer.goals_won_in_opponent_half << " of " << goals
       << ". At the shot: " << per(scorer.defenders_goal_side_sum, goals)
       << " defenders goal-side of the ball, nearest defender " << per(scorer.nearest_defender_sum, goals)
@@ -169,7 +175,9 @@ void stamina_rows(std::ostream& out, const TeamTotals& u, const TeamTotals& t, c
 
 void goal_list(std::ostream& out, const GoalRecord& g, const std::string& prefix) {
   out << "- " << prefix << "cycle " << g.time << ", " << (g.won_by == "own_goal" ? "own goal" : "scorer " + std::to_string(g.scorer))
-      << ": **" << g.finish << "**, ball won by " << g.won_by << " at " << pt(g.won_at) << ", " << g.passes
+      << ": **" << g.finish << "**, ball won by " << g.won_by << " at " << pt(g.won_at)
+      << (g.lost_by > 0 ? " (lost by " + std::to_string(g.lost_by) + ", kicked at " + pt(g.lost_at) + ")" : std::string())
+      << ", " << g.passes
       << " passes in " << g.attack_cycles << " cycles; at the shot " << g.defenders_goal_side
       << " defenders goal-side, nearest " << f1(g.nearest_defender) << " m, goalie at " << pt(g.goalie) << " ("
       << f1(g.goalie_off_line) << " m off the line), last defender x " << f1(g.last_line_x) << "\n";
@@ -206,6 +214,7 @@ void side_json(std::ostream& out, const SideStats& s) {
 void goal_json(std::ostream& out, const GoalRecord& g) {
   out << "{\"time\": " << g.time << ", \"side\": \"" << (g.scorer_side == RcgSide::Left ? 'l' : 'r')
       << "\", \"scorer\": " << g.scorer << ", \"won_by\": " << json_string(g.won_by) << ", \"won_at\": " << jpt(g.won_at)
+      << ", \"lost_by\": " << g.lost_by << ", \"lost_at\": " << jpt(g.lost_at)
       << ", \"attack_cycles\": " << g.attack_cycles << ", \"passes\": " << g.passes << ", \"finish\": " << json_string(g.finish)
       << ", \"goalie\": " << jpt(g.goalie) << ", \"goalie_off_line\": " << fmt("%.2f", g.goalie_off_line)
       << ", \"defenders_goal_side\": " << g.defenders_goal_side << ", \"nearest_defender\": " << fmt("%.2f", g.nearest_defender)

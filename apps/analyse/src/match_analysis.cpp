@@ -308,6 +308,10 @@ class Analyser final : public match::ShotCounter {
     if (start.mode != "play_on") g.won_by = starts_with(start.mode, "kick_off") ? "kick_off" : "restart:" + start.mode;
     else if (lost && !start.first_after_stop)
       g.won_by = lost->speed >= opt_.pass_speed ? "interception" : "tackle";
+    if (lost && !start.first_after_stop) {
+      g.lost_by = unum_of(lost->slot);
+      g.lost_at = frame(scorer, lost->ball.x, lost->ball.y);
+    }
     else g.won_by = "loose_ball";
     g.won_at = frame(scorer, start.ball.x, start.ball.y);
     g.attack_cycles = shot.time - start.time;

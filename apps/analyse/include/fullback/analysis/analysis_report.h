@@ -34,6 +34,7 @@ struct TeamTotals {
   std::map<int, std::pair<double, int>> stamina_by_cycle;  ///< span start -> (sum of means, matches)
   std::map<std::string, int> goals_by_finish, goals_by_won_by;  ///< this team's goals
   int goals_won_in_opponent_half = 0;     ///< attacks started in the half they attacked
+  std::map<int, int> conceder_lost_by;    ///< at this team's goals: the other side's player who lost the ball, by number
   double defenders_goal_side_sum = 0;     ///< at this team's goals: opponents between the ball and the goal
   double goalie_off_line_sum = 0;
   double nearest_defender_sum = 0;

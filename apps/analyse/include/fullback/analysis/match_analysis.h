@@ -60,6 +60,8 @@ struct GoalRecord {
   int scorer = 0;
   std::string won_by;
   Point won_at;                   ///< where the scoring side first kicked the ball in this attack (its frame)
+  int lost_by = 0;                ///< the conceding player whose touch came before the attack (0: none, a restart)
+  Point lost_at;                  ///< where he kicked it (scoring side's frame)
   int attack_cycles = 0;          ///< from that kick to the shot
   int passes = 0;                 ///< completed passes in the attack
   std::vector<AttackStep> steps;  ///< the last steps, at most 6, oldest first; the last is the shot
