@@ -151,6 +151,12 @@ TEST(MatchAnalysis, CountsOffsidesCatchesAndOutOfPlayPasses) {
   m.hold();
   m.playmode("back_pass_l");
   m.hold();
+  m.playmode("free_kick_r");  // the back pass's free kick: not a catch
+  m.hold();
+  m.playmode("play_on");
+  m.hold();
+  m.playmode("free_kick_l");  // fullback-sim: a catch goes from play on to the free kick
+  m.hold();
   m.playmode("foul_charge_r");
   m.hold();
   const MatchAnalysis a = analyse_rcg_text(m.rcg.text());
@@ -161,6 +167,7 @@ TEST(MatchAnalysis, CountsOffsidesCatchesAndOutOfPlayPasses) {
   EXPECT_EQ(a.side[0].offsides, 1);
   EXPECT_EQ(a.side[1].offsides, 0);
   EXPECT_EQ(a.side[1].goalie_catches, 1);
+  EXPECT_EQ(a.side[0].goalie_catches, 1);
   EXPECT_EQ(a.side[0].fouls, 1);
   EXPECT_EQ(a.side[1].fouls, 1);
 }

@@ -76,7 +76,11 @@ class Analyser final : public match::ShotCounter {
     ShotCounter::on_playmode(time, mode);
     const int s = mode_side(mode);
     if (starts_with(mode, "offside_") && s >= 0) ++out_.side[s].offsides;
-    if (starts_with(mode, "goalie_catch_ball_") && s >= 0) ++out_.side[s].goalie_catches;
+    // rcssserver shows a catch as goalie_catch_ball_<side>, fullback-sim goes from play on
+    // straight to the catcher's free kick (every other free kick follows its foul's mode).
+    if (s >= 0 && (starts_with(mode, "goalie_catch_ball_") || (starts_with(mode, "free_kick_l") && mode_ == "play_on") ||
+                   (starts_with(mode, "free_kick_r") && mode_ == "play_on")))
+      ++out_.side[s].goalie_catches;
     if (s >= 0 && (starts_with(mode, "foul_") || starts_with(mode, "back_pass_") || starts_with(mode, "free_kick_fault_") ||
                    starts_with(mode, "catch_fault_") || starts_with(mode, "illegal_defense_")))
       ++out_.side[s].fouls;
