@@ -21,6 +21,8 @@ class StarterKick final : public KickBehaviour {
       ParamSpec{"pressure_dist", "double", "4", "an opponent this close means pressed (m)"},
       ParamSpec{"pass_speed", "double", "2.0", "first ball speed of a pass"},
       ParamSpec{"dribble_speed", "double", "0.7", "first ball speed of a dribble kick"},
+      ParamSpec{"restart_min_free", "double", "3.0", "our restart: pass only to a teammate whose nearest opponent is farther than this (m), else a long ball"},
+      ParamSpec{"restart_end_speed", "double", "1.0", "our restart: ball speed left when the pass reaches him (m/cycle)"},
       ParamSpec{"goalie_catch", "bool", "false", "goalie: catch a kickable ball in play on inside the penalty area when an opponent is nearer to it than any teammate (not a back pass)"},
       ParamSpec{"goalie_catch_probability", "double", "0.8", "... when at least this likely"},
   };
@@ -31,6 +33,8 @@ class StarterKick final : public KickBehaviour {
         pressure_dist_(p.get<double>("pressure_dist", {.min = 0, .max = 20, .fallback = 4})),
         pass_speed_(p.get<double>("pass_speed", {.min = 0.1, .max = 3.0, .fallback = 2.0})),
         dribble_speed_(p.get<double>("dribble_speed", {.min = 0.1, .max = 3.0, .fallback = 0.7})),
+        restart_min_free_(p.get<double>("restart_min_free", {.min = 0, .max = 50, .fallback = 3.0})),
+        restart_end_speed_(p.get<double>("restart_end_speed", {.min = 0, .max = 3.0, .fallback = 1.0})),
         catch_(p.get<bool>("goalie_catch", {.fallback = false})),
         catch_prob_(p.get<double>("goalie_catch_probability", {.min = 0, .max = 1, .fallback = 0.8})) {}
 
@@ -75,12 +79,12 @@ class StarterKick final : public KickBehaviour {
       double free = 100.0;
       if (!w.nearest_opponent_to(m.pos, &free)) free = 100.0;
       const double score = std::min(free, 15.0) + 0.2 * (m.pos.x - ball.x);
-      if (free > 3.0 && (!best || score > best_score)) { best = &m; best_score = score; }
+      if (free > restart_min_free_ && (!best || score > best_score)) { best = &m; best_score = score; }
     }
     if (best) {
-      // Arrives with about 1 m/cycle left: distance covered is (v0 - v_end) / (1 - decay).
+      // Arrives with restart_end_speed left: distance covered is (v0 - v_end) / (1 - decay).
       const double decay = w.server_params().ball_decay;
-      const double speed = std::clamp(best->pos.dist(ball) * (1.0 - decay) + 1.0, pass_speed_, 3.0);
+      const double speed = std::clamp(best->pos.dist(ball) * (1.0 - decay) + restart_end_speed_, pass_speed_, 3.0);
       return make(KickDescription::DirectPass, best->unum, best->pos, speed, ball);
     }
     return make(KickDescription::Clear, 0, {52.5, ball.y > 0 ? 15.0 : -15.0}, 3.0, ball);
@@ -122,6 +126,7 @@ class StarterKick final : public KickBehaviour {
   }
 
   double shoot_dist_, shoot_speed_, pressure_dist_, pass_speed_, dribble_speed_;
+  double restart_min_free_, restart_end_speed_;
   bool catch_;
   double catch_prob_;
 };

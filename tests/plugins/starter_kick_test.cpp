@@ -132,3 +132,31 @@ TEST(StarterKick, GoalieCatchesABallTheirPlayerSentInButNotABackPass) {
 }
 
 }  // namespace
+
+namespace {
+
+// The goalie's free kick from the hands: a teammate 15 m away, 5 m clear of their nearest player.
+// The starter's defaults pass to him; the default goalie's (restart_min_free 10) kicks long.
+TEST(StarterKick, GoalieRestartPassesOnlyToAClearTeammate) {
+  const auto s = Scenario{}.self(1, {-47, 0}, 0.0).goalie().ball({-46.4, 0}).play_mode(PlayMode::FreeKick_l)
+                     .teammate(4, {-35, -9}).opponent(9, {-30, -8}).opponent(10, {-25, 10});
+  const auto d = testkit::run_decision(plugin(), {}, s);
+  ASSERT_TRUE(d.kick);
+  EXPECT_EQ(d.kick->category, Cat::Pass);
+  EXPECT_EQ(d.kick->target_unum, 4);
+  const auto p = testkit::params_for(plugin(), "restart_min_free = 10\nrestart_end_speed = 2.0");
+  const auto d2 = testkit::run_decision(plugin(), p, s);
+  ASSERT_TRUE(d2.kick);
+  EXPECT_EQ(d2.kick->category, Cat::Clear);
+  EXPECT_NEAR(d2.kick->first_kick_speed, 3.0, 1e-9);
+  // A teammate clear of them gets a faster pass than the starter's (2.0 m/cycle left at him).
+  const auto clear = Scenario{}.self(1, {-47, 0}, 0.0).goalie().ball({-46.4, 0}).play_mode(PlayMode::FreeKick_l)
+                         .teammate(4, {-35, -9}).opponent(9, {-15, -8});
+  const auto fast = testkit::run_decision(plugin(), p, clear);
+  const auto slow = testkit::run_decision(plugin(), {}, clear);
+  ASSERT_TRUE(fast.kick && slow.kick);
+  EXPECT_EQ(fast.kick->category, Cat::Pass);
+  EXPECT_GT(fast.kick->first_kick_speed, slow.kick->first_kick_speed + 0.5);
+}
+
+}  // namespace
