@@ -23,6 +23,7 @@ class StarterKick final : public KickBehaviour {
       ParamSpec{"dribble_speed", "double", "0.7", "first ball speed of a dribble kick"},
       ParamSpec{"restart_min_free", "double", "3.0", "our restart: pass only to a teammate whose nearest opponent is farther than this (m), else a long ball"},
       ParamSpec{"restart_end_speed", "double", "1.0", "our restart: ball speed left when the pass reaches him (m/cycle)"},
+      ParamSpec{"open_clear", "bool", "false", "clear (and restart long balls) in the open direction (-50..50 deg) the opponents are farthest from, not straight ahead"},
       ParamSpec{"goalie_catch", "bool", "false", "goalie: catch a kickable ball in play on inside the penalty area when an opponent is nearer to it than any teammate (not a back pass)"},
       ParamSpec{"goalie_catch_probability", "double", "0.8", "... when at least this likely"},
   };
@@ -35,6 +36,7 @@ class StarterKick final : public KickBehaviour {
         dribble_speed_(p.get<double>("dribble_speed", {.min = 0.1, .max = 3.0, .fallback = 0.7})),
         restart_min_free_(p.get<double>("restart_min_free", {.min = 0, .max = 50, .fallback = 3.0})),
         restart_end_speed_(p.get<double>("restart_end_speed", {.min = 0, .max = 3.0, .fallback = 1.0})),
+        open_clear_(p.get<bool>("open_clear", {.fallback = false})),
         catch_(p.get<bool>("goalie_catch", {.fallback = false})),
         catch_prob_(p.get<double>("goalie_catch_probability", {.min = 0, .max = 1, .fallback = 0.8})) {}
 
@@ -62,7 +64,7 @@ class StarterKick final : public KickBehaviour {
         d = make(KickDescription::DirectPass, mate->unum, mate->pos, pass_speed_, ball);
         return d;
       }
-      return make(KickDescription::Clear, 0, {52.5, ball.y > 0 ? 20.0 : -20.0}, 3.0, ball);
+      return make(KickDescription::Clear, 0, clear_target(w, ball, {52.5, ball.y > 0 ? 20.0 : -20.0}), 3.0, ball);
     }
     return make(KickDescription::Dribble, 0, ball + Vec2{5.0, 0.0}, dribble_speed_, ball);
   }
@@ -87,7 +89,7 @@ class StarterKick final : public KickBehaviour {
       const double speed = std::clamp(best->pos.dist(ball) * (1.0 - decay) + restart_end_speed_, pass_speed_, 3.0);
       return make(KickDescription::DirectPass, best->unum, best->pos, speed, ball);
     }
-    return make(KickDescription::Clear, 0, {52.5, ball.y > 0 ? 15.0 : -15.0}, 3.0, ball);
+    return make(KickDescription::Clear, 0, clear_target(w, ball, {52.5, ball.y > 0 ? 15.0 : -15.0}), 3.0, ball);
   }
 
   static KickDecision make(KickDescription desc, int unum, Vec2 target, double speed, Vec2 ball) {
@@ -114,6 +116,29 @@ class StarterKick final : public KickBehaviour {
     return best;
   }
 
+  /// Where a clearing kick goes: `fixed`, or with open_clear the direction (-50..50 degrees from
+  /// +x, 10 apart) whose lane the opponents are farthest from over its first 30 m, an opponent
+  /// beside the lane at distance t along it being allowed t/3 m (it closes in while the ball
+  /// travels); the goalie's straight clearances went to their forwards 10 m out.
+  Vec2 clear_target(const WorldView& w, Vec2 ball, Vec2 fixed) const {
+    if (!open_clear_) return fixed;
+    double best_margin = -1e9, best_dir = (fixed - ball).dir_deg();
+    for (int k = -5; k <= 5; ++k) {
+      const double dir = 10.0 * k;
+      const Vec2 u = Vec2::polar(1.0, dir);
+      double margin = 30.0;
+      for (const PlayerInfo& o : w.opponents()) {
+        const Vec2 d = o.pos - ball;
+        const double t = d.dot(u);
+        if (t < -1.0 || t > 30.0) continue;
+        margin = std::min(margin, std::abs(d.cross(u)) - std::max(t, 0.0) / 3.0);
+      }
+      margin -= 0.02 * std::abs(dir);  // equal lanes: the straighter one
+      if (margin > best_margin) best_margin = margin, best_dir = dir;
+    }
+    return ball + Vec2::polar(40.0, best_dir);
+  }
+
   /// Play on, goalie, ball in our penalty area and an opponent nearer to it than any outfield
   /// teammate: the ball came from them (a teammate's back pass may not be caught).
   static bool should_catch(const WorldView& w) {
@@ -127,6 +152,7 @@ class StarterKick final : public KickBehaviour {
 
   double shoot_dist_, shoot_speed_, pressure_dist_, pass_speed_, dribble_speed_;
   double restart_min_free_, restart_end_speed_;
+  bool open_clear_;
   bool catch_;
   double catch_prob_;
 };
