@@ -23,7 +23,7 @@ class StarterKick final : public KickBehaviour {
       ParamSpec{"dribble_speed", "double", "0.7", "first ball speed of a dribble kick"},
       ParamSpec{"restart_min_free", "double", "3.0", "our restart: pass only to a teammate whose nearest opponent is farther than this (m), else a long ball"},
       ParamSpec{"restart_end_speed", "double", "1.0", "our restart: ball speed left when the pass reaches him (m/cycle)"},
-      ParamSpec{"open_clear", "bool", "false", "clear (and restart long balls) in the open direction (-50..50 deg) the opponents are farthest from, not straight ahead"},
+      ParamSpec{"open_clear", "bool", "false", "our restart's long ball goes in the open direction (-50..50 deg) the opponents are farthest from, not straight ahead"},
       ParamSpec{"goalie_catch", "bool", "false", "goalie: catch a kickable ball in play on inside the penalty area when an opponent is nearer to it than any teammate (not a back pass)"},
       ParamSpec{"goalie_catch_probability", "double", "0.8", "... when at least this likely"},
   };
@@ -64,7 +64,7 @@ class StarterKick final : public KickBehaviour {
         d = make(KickDescription::DirectPass, mate->unum, mate->pos, pass_speed_, ball);
         return d;
       }
-      return make(KickDescription::Clear, 0, clear_target(w, ball, {52.5, ball.y > 0 ? 20.0 : -20.0}), 3.0, ball);
+      return make(KickDescription::Clear, 0, {52.5, ball.y > 0 ? 20.0 : -20.0}, 3.0, ball);
     }
     return make(KickDescription::Dribble, 0, ball + Vec2{5.0, 0.0}, dribble_speed_, ball);
   }
@@ -116,10 +116,11 @@ class StarterKick final : public KickBehaviour {
     return best;
   }
 
-  /// Where a clearing kick goes: `fixed`, or with open_clear the direction (-50..50 degrees from
+  /// Where our restart's long ball goes: `fixed`, or with open_clear the direction (-50..50 degrees from
   /// +x, 10 apart) whose lane the opponents are farthest from over its first 30 m, an opponent
   /// beside the lane at distance t along it being allowed t/3 m (it closes in while the ball
-  /// travels); the goalie's straight clearances went to their forwards 10 m out.
+  /// travels); the goalie's straight long balls from the hands went to their forwards 10 m out.
+  /// (In play on, clearing wide handed helios-base the ball on our wings: straight there.)
   Vec2 clear_target(const WorldView& w, Vec2 ball, Vec2 fixed) const {
     if (!open_clear_) return fixed;
     double best_margin = -1e9, best_dir = (fixed - ball).dir_deg();

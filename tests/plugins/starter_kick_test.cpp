@@ -163,22 +163,29 @@ TEST(StarterKick, GoalieRestartPassesOnlyToAClearTeammate) {
 
 namespace {
 
-// The goalie, pressed in the box with their forwards straight ahead: the straight clearance
-// goes to them; with open_clear it goes into the open lane wide of them.
+// The goalie's free kick from the hands with their forwards straight ahead and no teammate clear:
+// the straight long ball goes to them; with open_clear it goes into the open lane wide of them.
+// A pressed clearance in play on stays straight.
 TEST(StarterKick, OpenClearAvoidsTheForwardsInFront) {
-  const auto s = Scenario{}.self(1, {-48, 0}, 0.0).goalie().ball({-47.4, 0}).opponent(9, {-38, 0})
-                     .opponent(10, {-37, 4}).opponent(11, {-37, -4}).opponent(8, {-30, 8});
+  const auto s = Scenario{}.self(1, {-48, 0}, 0.0).goalie().ball({-47.4, 0}).play_mode(PlayMode::FreeKick_l)
+                     .opponent(9, {-38, 0}).opponent(10, {-37, 4}).opponent(11, {-37, -4}).opponent(8, {-30, 8});
   const auto straight = testkit::run_decision(plugin(), testkit::params_for(plugin(), "pressure_dist = 20"), s);
   ASSERT_TRUE(straight.kick);
   ASSERT_EQ(straight.kick->category, Cat::Clear);
   EXPECT_LT(std::abs(straight.kick->first_kick_dir), 15.0);
-  const auto open = testkit::run_decision(plugin(), testkit::params_for(plugin(), "pressure_dist = 20\nopen_clear = true"), s);
+  const auto p = testkit::params_for(plugin(), "pressure_dist = 20\nopen_clear = true");
+  const auto open = testkit::run_decision(plugin(), p, s);
   ASSERT_TRUE(open.kick);
   ASSERT_EQ(open.kick->category, Cat::Clear);
   EXPECT_GE(std::abs(open.kick->first_kick_dir), 30.0);
   EXPECT_LE(std::abs(open.kick->first_kick_dir), 50.0 + 1e-9);
   // The open lane is away from their players: below, the side without number 8.
   EXPECT_LT(open.kick->first_kick_dir, 0.0);
+  auto play_on = s;
+  play_on.play_mode(PlayMode::PlayOn);
+  const auto pressed = testkit::run_decision(plugin(), p, play_on);
+  ASSERT_TRUE(pressed.kick);
+  EXPECT_LT(std::abs(pressed.kick->first_kick_dir), 15.0);
 }
 
 }  // namespace
