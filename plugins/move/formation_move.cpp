@@ -28,6 +28,7 @@ class FormationMove final : public MoveBehaviour {
       ParamSpec{"block", "bool", "true", "the nearest defender blocks an opponent that controls the ball"},
       ParamSpec{"block_dist", "double", "2.0", "block point: metres from the threat towards our goal"},
       ParamSpec{"press_dist", "double", "3.0", "a blocker this close to the threat goes for the ball"},
+      ParamSpec{"chase_dist", "double", "8.0", "the nearest teammate behind a dribbler presses it from this close (0: off)"},
       ParamSpec{"block_max_x", "double", "10", "block only threats with x below this"},
       ParamSpec{"tackle_probability", "double", "0.8", "tackle while blocking when at least this likely"},
       ParamSpec{"dash_power", "double", "100", "dash power when rested or urgent"},
@@ -46,6 +47,8 @@ class FormationMove final : public MoveBehaviour {
       ParamSpec{"mark_max_x", "double", "0", "mark only opponents with x below this"},
       ParamSpec{"goalie_dist", "double", "3.0", "goalie: metres from the goal centre towards the ball"},
       ParamSpec{"goalie_catch_probability", "double", "0.9", "goalie: catch when at least this likely"},
+      ParamSpec{"goalie_save", "bool", "true", "goalie: a ball on its way into our goal is met at the first point of its path he can reach"},
+      ParamSpec{"goalie_save_min_speed", "double", "1.0", "goalie: ... when it is at least this fast (m/cycle)"},
   };
 
   FormationMove(const PluginContext&, const Params& p)
@@ -55,6 +58,7 @@ class FormationMove final : public MoveBehaviour {
         block_(p.get<bool>("block", {.fallback = true})),
         block_dist_(p.get<double>("block_dist", {.min = 0.3, .max = 20, .fallback = 2.0})),
         press_dist_(p.get<double>("press_dist", {.min = 0, .max = 20, .fallback = 3.0})),
+        chase_dist_(p.get<double>("chase_dist", {.min = 0, .max = 30, .fallback = 8.0})),
         block_max_x_(p.get<double>("block_max_x", {.min = -52.5, .max = 52.5, .fallback = 10})),
         tackle_prob_(p.get<double>("tackle_probability", {.min = 0, .max = 1, .fallback = 0.8})),
         power_(p.get<double>("dash_power", {.min = 0, .max = 100, .fallback = 100})),
@@ -72,7 +76,9 @@ class FormationMove final : public MoveBehaviour {
         mark_dist_(p.get<double>("mark_dist", {.min = 0.5, .max = 10, .fallback = 1.5})),
         mark_max_x_(p.get<double>("mark_max_x", {.min = -52.5, .max = 52.5, .fallback = 0})),
         goalie_dist_(p.get<double>("goalie_dist", {.min = 0.5, .max = 5.5, .fallback = 3.0})),
-        catch_prob_(p.get<double>("goalie_catch_probability", {.min = 0, .max = 1, .fallback = 0.9})) {}
+        catch_prob_(p.get<double>("goalie_catch_probability", {.min = 0, .max = 1, .fallback = 0.9})),
+        save_(p.get<bool>("goalie_save", {.fallback = true})),
+        save_min_speed_(p.get<double>("goalie_save_min_speed", {.min = 0, .max = 3, .fallback = 1.0})) {}
 
   void decide(const WorldView& w, Actions& act) override {
     const WorldState& ws = w.state();
@@ -148,8 +154,22 @@ class FormationMove final : public MoveBehaviour {
     const Vec2 threat = opp.ball_pos;
     if (threat.x > block_max_x_) return false;
     const double my_dist = w.self().pos.dist(threat);
-    for (const PlayerInfo& m : w.teammates())
-      if (!m.goalie && m.pos.dist(threat) < my_dist) return false;
+    const Vec2 spot = formation::block_point(threat, w.our_goal(), block_dist_);
+    switch (formation::defend_role(w.self().pos, teammate_spots(w), threat, spot, w.our_goal(), chase_dist_)) {
+      case formation::DefendRole::None: return false;
+      case formation::DefendRole::Chaser: {
+        // Behind the dribbler: press it from behind (tackle when likely), the blocker is in front.
+        const WorldState& ws = w.state();
+        CommandSet tmp;
+        if (w.self().tackle_probability >= tackle_prob_ && tackle_prob_ > 0 &&
+            skills::tackle(ws, w.their_goal(), {.min_probability = tackle_prob_}, tmp).ok && skills::forward_body(tmp, act))
+          return true;
+        if (run_intercept(ws, act)) return true;
+        if (!go(ws, act, threat, 0.5, power_)) act.turn_to(threat);
+        return true;
+      }
+      case formation::DefendRole::Blocker: break;
+    }
     const WorldState& ws = w.state();
     if (w.self().tackle_probability >= tackle_prob_ && tackle_prob_ > 0) {
       CommandSet tmp;
@@ -159,9 +179,16 @@ class FormationMove final : public MoveBehaviour {
     // Goal-side and close: challenge for the ball rather than wait for the dribbler.
     if (my_dist <= press_dist_ && w.self().pos.dist(w.our_goal()) < threat.dist(w.our_goal()) && run_intercept(ws, act))
       return true;
-    const Vec2 spot = formation::block_point(threat, w.our_goal(), block_dist_);
     if (!go(ws, act, spot, 0.5, power_)) act.turn_to(threat);
     return true;
+  }
+
+  /// Outfield teammates' positions (fixed buffer: no allocation per cycle).
+  const formation::Spots& teammate_spots(const WorldView& w) {
+    spots_.count = 0;
+    for (const PlayerInfo& m : w.teammates())
+      if (!m.goalie && spots_.count < formation::Spots::kMax) spots_.pos[static_cast<std::size_t>(spots_.count++)] = m.pos;
+    return spots_;
   }
 
   void goalie(const WorldView& w, Actions& act, Vec2 ball_pos) {
@@ -169,6 +196,7 @@ class FormationMove final : public MoveBehaviour {
     if (w.is_play_on() || w.is_penalty_mode()) {
       CommandSet tmp;
       if (skills::goalie_catch(ws, {.min_probability = catch_prob_}, tmp).ok && skills::forward_body(tmp, act)) return;
+      if (save_ && w.is_play_on() && save(w, act)) return;
       const int self = table_.self_steps();
       const int theirs = table_.their_steps();
       if (intercept_ && self >= 0 && self_fastest_teammate(w) && (theirs < 0 || self <= theirs) &&
@@ -183,6 +211,21 @@ class FormationMove final : public MoveBehaviour {
     const ServerParams& sp = w.server_params();
     const Vec2 spot = formation::goalie_point(ball_pos, w.our_goal(), goalie_dist_, sp.goal_width * 0.5 - 0.5);
     if (!go(ws, act, spot, 0.5, power_)) act.turn_to(ball_pos);
+  }
+
+  /// A shot on our goal: run at full power to where its path first comes within catching reach
+  /// (the positioning spot follows the ball too slowly for a shot; the intercept table wants
+  /// the ball at the feet, not in the hands).
+  bool save(const WorldView& w, Actions& act) {
+    const BallInfo& b = w.ball();
+    if (!b.pos_valid() || b.vel_count > 2 || b.vel.length() < save_min_speed_) return false;
+    const ServerParams& sp = w.server_params();
+    const double speed = std::min(w.self_type().player_speed_max, 1.0) * 0.9;
+    const formation::SaveTarget t = formation::save_target(b.pos, b.vel, sp.ball_decay, w.self().pos, speed,
+                                                           sp.catchable_area_l, w.our_goal().x, sp.goal_width * 0.5);
+    if (!t.on_goal) return false;
+    if (!go(w.state(), act, t.point, 0.3, 100.0)) act.turn_to(b.pos);
+    return true;
   }
 
   void go_home(const WorldView& w, Actions& act, Situation sit, Vec2 ball_pos) {
@@ -266,12 +309,13 @@ class FormationMove final : public MoveBehaviour {
   }
 
   FormationSet formations_;
+  formation::Spots spots_;
   skills::InterceptTable table_;
   formation::RestartTaker taker_;
   bool intercept_;
   int intercept_margin_;
   bool block_;
-  double block_dist_, press_dist_, block_max_x_, tackle_prob_;
+  double block_dist_, press_dist_, chase_dist_, block_max_x_, tackle_prob_;
   double power_, low_stamina_, low_power_, urgent_x_, tolerance_;
   double tolerance_rate_, max_tolerance_;
   bool capacity_saving_;
@@ -280,6 +324,8 @@ class FormationMove final : public MoveBehaviour {
   bool mark_;
   double mark_radius_, mark_dist_, mark_max_x_;
   double goalie_dist_, catch_prob_;
+  bool save_;
+  double save_min_speed_;
 };
 
 }  // namespace

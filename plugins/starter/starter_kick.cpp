@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include <fullback/sdk/plugin.h>
+#include <fullback/sdk/skills/skills.h>
 
 namespace {
 
@@ -20,6 +21,11 @@ class StarterKick final : public KickBehaviour {
       ParamSpec{"pressure_dist", "double", "4", "an opponent this close means pressed (m)"},
       ParamSpec{"pass_speed", "double", "2.0", "first ball speed of a pass"},
       ParamSpec{"dribble_speed", "double", "0.7", "first ball speed of a dribble kick"},
+      ParamSpec{"restart_min_free", "double", "3.0", "our restart: pass only to a teammate whose nearest opponent is farther than this (m), else a long ball"},
+      ParamSpec{"restart_end_speed", "double", "1.0", "our restart: ball speed left when the pass reaches him (m/cycle)"},
+      ParamSpec{"open_clear", "bool", "false", "our restart's long ball goes in the open direction (-50..50 deg) the opponents are farthest from, not straight ahead"},
+      ParamSpec{"goalie_catch", "bool", "false", "goalie: catch a kickable ball in play on inside the penalty area when an opponent is nearer to it than any teammate (not a back pass)"},
+      ParamSpec{"goalie_catch_probability", "double", "0.8", "... when at least this likely"},
   };
 
   StarterKick(const PluginContext&, const Params& p)
@@ -27,11 +33,23 @@ class StarterKick final : public KickBehaviour {
         shoot_speed_(p.get<double>("shoot_speed", {.min = 0.1, .max = 3.0, .fallback = 3.0})),
         pressure_dist_(p.get<double>("pressure_dist", {.min = 0, .max = 20, .fallback = 4})),
         pass_speed_(p.get<double>("pass_speed", {.min = 0.1, .max = 3.0, .fallback = 2.0})),
-        dribble_speed_(p.get<double>("dribble_speed", {.min = 0.1, .max = 3.0, .fallback = 0.7})) {}
+        dribble_speed_(p.get<double>("dribble_speed", {.min = 0.1, .max = 3.0, .fallback = 0.7})),
+        restart_min_free_(p.get<double>("restart_min_free", {.min = 0, .max = 50, .fallback = 3.0})),
+        restart_end_speed_(p.get<double>("restart_end_speed", {.min = 0, .max = 3.0, .fallback = 1.0})),
+        open_clear_(p.get<bool>("open_clear", {.fallback = false})),
+        catch_(p.get<bool>("goalie_catch", {.fallback = false})),
+        catch_prob_(p.get<double>("goalie_catch_probability", {.min = 0, .max = 1, .fallback = 0.8})) {}
 
-  KickDecision decide(const WorldView& w, Actions&) override {
+  KickDecision decide(const WorldView& w, Actions& act) override {
     const Vec2 ball = w.ball().pos;
     KickDecision d;
+    if (catch_ && should_catch(w)) {
+      // A ball in the hands is safe; a clearance from the goal line under pressure was the
+      // first touch of a quarter of the goals helios-base scored against the default team.
+      CommandSet tmp;
+      if (skills::goalie_catch(w.state(), {.min_probability = catch_prob_}, tmp).ok && skills::forward_body(tmp, act))
+        return make(KickDescription::Hold, 0, ball, 0.0, ball);
+    }
     if (ball.dist(w.their_goal()) < shoot_dist_) {
       // Aim at the post farther from their goalie.
       const PlayerInfo* keeper = w.their_goalie();
@@ -63,15 +81,15 @@ class StarterKick final : public KickBehaviour {
       double free = 100.0;
       if (!w.nearest_opponent_to(m.pos, &free)) free = 100.0;
       const double score = std::min(free, 15.0) + 0.2 * (m.pos.x - ball.x);
-      if (free > 3.0 && (!best || score > best_score)) { best = &m; best_score = score; }
+      if (free > restart_min_free_ && (!best || score > best_score)) { best = &m; best_score = score; }
     }
     if (best) {
-      // Arrives with about 1 m/cycle left: distance covered is (v0 - v_end) / (1 - decay).
+      // Arrives with restart_end_speed left: distance covered is (v0 - v_end) / (1 - decay).
       const double decay = w.server_params().ball_decay;
-      const double speed = std::clamp(best->pos.dist(ball) * (1.0 - decay) + 1.0, pass_speed_, 3.0);
+      const double speed = std::clamp(best->pos.dist(ball) * (1.0 - decay) + restart_end_speed_, pass_speed_, 3.0);
       return make(KickDescription::DirectPass, best->unum, best->pos, speed, ball);
     }
-    return make(KickDescription::Clear, 0, {52.5, ball.y > 0 ? 15.0 : -15.0}, 3.0, ball);
+    return make(KickDescription::Clear, 0, clear_target(w, ball, {52.5, ball.y > 0 ? 15.0 : -15.0}), 3.0, ball);
   }
 
   static KickDecision make(KickDescription desc, int unum, Vec2 target, double speed, Vec2 ball) {
@@ -98,7 +116,46 @@ class StarterKick final : public KickBehaviour {
     return best;
   }
 
+  /// Where our restart's long ball goes: `fixed`, or with open_clear the direction (-50..50 degrees from
+  /// +x, 10 apart) whose lane the opponents are farthest from over its first 30 m, an opponent
+  /// beside the lane at distance t along it being allowed t/3 m (it closes in while the ball
+  /// travels); the goalie's straight long balls from the hands went to their forwards 10 m out.
+  /// (In play on, clearing wide handed helios-base the ball on our wings: straight there.)
+  Vec2 clear_target(const WorldView& w, Vec2 ball, Vec2 fixed) const {
+    if (!open_clear_) return fixed;
+    double best_margin = -1e9, best_dir = (fixed - ball).dir_deg();
+    for (int k = -5; k <= 5; ++k) {
+      const double dir = 10.0 * k;
+      const Vec2 u = Vec2::polar(1.0, dir);
+      double margin = 30.0;
+      for (const PlayerInfo& o : w.opponents()) {
+        const Vec2 d = o.pos - ball;
+        const double t = d.dot(u);
+        if (t < -1.0 || t > 30.0) continue;
+        margin = std::min(margin, std::abs(d.cross(u)) - std::max(t, 0.0) / 3.0);
+      }
+      margin -= 0.02 * std::abs(dir);  // equal lanes: the straighter one
+      if (margin > best_margin) best_margin = margin, best_dir = dir;
+    }
+    return ball + Vec2::polar(40.0, best_dir);
+  }
+
+  /// Play on, goalie, ball in our penalty area and an opponent nearer to it than any outfield
+  /// teammate: the ball came from them (a teammate's back pass may not be caught).
+  static bool should_catch(const WorldView& w) {
+    if (!w.self().goalie || !w.is_play_on() || !skills::in_our_penalty_area(w.ball().pos)) return false;
+    double opp = 0;
+    if (!w.nearest_opponent_to(w.ball().pos, &opp)) return false;
+    for (const PlayerInfo& m : w.teammates())
+      if (!m.goalie && m.pos.dist(w.ball().pos) <= opp) return false;
+    return true;
+  }
+
   double shoot_dist_, shoot_speed_, pressure_dist_, pass_speed_, dribble_speed_;
+  double restart_min_free_, restart_end_speed_;
+  bool open_clear_;
+  bool catch_;
+  double catch_prob_;
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <variant>
 
 #include <fullback/testkit/run_decision.h>
@@ -106,6 +107,85 @@ TEST(StarterKick, OwnRestartPassesOrKicksLongInsteadOfDribbling) {
   // On the right side the restart mode is *_r.
   s.side(Side::Right).play_mode(PlayMode::KickIn_r);
   EXPECT_EQ(testkit::run_decision(plugin(), {}, s).kick->category, Cat::Pass);
+}
+
+}  // namespace
+
+namespace {
+
+// The default goalie (goalie_catch = true) with a ball an opponent played into the box: it catches
+// rather than clearing from the goal line; a teammate's ball (a back pass) is still kicked.
+TEST(StarterKick, GoalieCatchesABallTheirPlayerSentInButNotABackPass) {
+  const auto p = testkit::params_for(plugin(), "pressure_dist = 20\ngoalie_catch = true");
+  const auto s = Scenario{}.self(1, {-50, 0}, 0.0).goalie().ball({-49.4, 0.2}, {-0.8, 0}).opponent(9, {-44, 1})
+                     .teammate(4, {-38, -6});
+  const auto d = testkit::run_decision(plugin(), p, s);
+  const auto* c = std::get_if<Catch>(&d.commands.body);
+  ASSERT_NE(c, nullptr) << d.commands.body.index();
+  EXPECT_LT(std::abs(c->dir), 30.0);
+  // Off (the starter team's default): it kicks.
+  EXPECT_TRUE(std::holds_alternative<Kick>(testkit::run_decision(plugin(), {}, s).commands.body));
+  // A teammate nearer the ball than any opponent: a back pass, kicked away.
+  const auto back = Scenario{}.self(1, {-50, 0}, 0.0).goalie().ball({-49.4, 0.2}, {-0.8, 0}).opponent(9, {-30, 1})
+                        .teammate(4, {-44, -1});
+  EXPECT_TRUE(std::holds_alternative<Kick>(testkit::run_decision(plugin(), p, back).commands.body));
+}
+
+}  // namespace
+
+namespace {
+
+// The goalie's free kick from the hands: a teammate 15 m away, 5 m clear of their nearest player.
+// The starter's defaults pass to him; the default goalie's (restart_min_free 10) kicks long.
+TEST(StarterKick, GoalieRestartPassesOnlyToAClearTeammate) {
+  const auto s = Scenario{}.self(1, {-47, 0}, 0.0).goalie().ball({-46.4, 0}).play_mode(PlayMode::FreeKick_l)
+                     .teammate(4, {-35, -9}).opponent(9, {-30, -8}).opponent(10, {-25, 10});
+  const auto d = testkit::run_decision(plugin(), {}, s);
+  ASSERT_TRUE(d.kick);
+  EXPECT_EQ(d.kick->category, Cat::Pass);
+  EXPECT_EQ(d.kick->target_unum, 4);
+  const auto p = testkit::params_for(plugin(), "restart_min_free = 10\nrestart_end_speed = 2.0");
+  const auto d2 = testkit::run_decision(plugin(), p, s);
+  ASSERT_TRUE(d2.kick);
+  EXPECT_EQ(d2.kick->category, Cat::Clear);
+  EXPECT_NEAR(d2.kick->first_kick_speed, 3.0, 1e-9);
+  // A teammate clear of them gets a faster pass than the starter's (2.0 m/cycle left at him).
+  const auto clear = Scenario{}.self(1, {-47, 0}, 0.0).goalie().ball({-46.4, 0}).play_mode(PlayMode::FreeKick_l)
+                         .teammate(4, {-35, -9}).opponent(9, {-15, -8});
+  const auto fast = testkit::run_decision(plugin(), p, clear);
+  const auto slow = testkit::run_decision(plugin(), {}, clear);
+  ASSERT_TRUE(fast.kick && slow.kick);
+  EXPECT_EQ(fast.kick->category, Cat::Pass);
+  EXPECT_GT(fast.kick->first_kick_speed, slow.kick->first_kick_speed + 0.5);
+}
+
+}  // namespace
+
+namespace {
+
+// The goalie's free kick from the hands with their forwards straight ahead and no teammate clear:
+// the straight long ball goes to them; with open_clear it goes into the open lane wide of them.
+// A pressed clearance in play on stays straight.
+TEST(StarterKick, OpenClearAvoidsTheForwardsInFront) {
+  const auto s = Scenario{}.self(1, {-48, 0}, 0.0).goalie().ball({-47.4, 0}).play_mode(PlayMode::FreeKick_l)
+                     .opponent(9, {-38, 0}).opponent(10, {-37, 4}).opponent(11, {-37, -4}).opponent(8, {-30, 8});
+  const auto straight = testkit::run_decision(plugin(), testkit::params_for(plugin(), "pressure_dist = 20"), s);
+  ASSERT_TRUE(straight.kick);
+  ASSERT_EQ(straight.kick->category, Cat::Clear);
+  EXPECT_LT(std::abs(straight.kick->first_kick_dir), 15.0);
+  const auto p = testkit::params_for(plugin(), "pressure_dist = 20\nopen_clear = true");
+  const auto open = testkit::run_decision(plugin(), p, s);
+  ASSERT_TRUE(open.kick);
+  ASSERT_EQ(open.kick->category, Cat::Clear);
+  EXPECT_GE(std::abs(open.kick->first_kick_dir), 30.0);
+  EXPECT_LE(std::abs(open.kick->first_kick_dir), 50.0 + 1e-9);
+  // The open lane is away from their players: below, the side without number 8.
+  EXPECT_LT(open.kick->first_kick_dir, 0.0);
+  auto play_on = s;
+  play_on.play_mode(PlayMode::PlayOn);
+  const auto pressed = testkit::run_decision(plugin(), p, play_on);
+  ASSERT_TRUE(pressed.kick);
+  EXPECT_LT(std::abs(pressed.kick->first_kick_dir), 15.0);
 }
 
 }  // namespace
