@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <fullback/wm_accuracy/accuracy_summary.h>
 #include <fullback/wm_accuracy/sent_commands.h>
@@ -46,6 +49,48 @@ TEST(Accuracy, ComparesSelfBallAndPlayers) {
   rec.record(wm, truth, true);
   EXPECT_NE(csv.str().find("time,kind,id,seen"), std::string::npos);
   EXPECT_NE(csv.str().find(",player,r4,1,0,15,"), std::string::npos);
+}
+
+TEST(Accuracy, PlayOnColumnRoundTripsAndOldFilesStillRead) {
+  WorldState truth, wm;
+  truth.play_mode = PlayMode::KickIn_l;
+  truth.ball.pos = {5, 0};
+  wm.ball.pos = {5, 1};
+  wm.ball.pos_count = 3;
+  std::array<world::AccuracyRow, 2 + kMaxPlayers + 1> rows{};
+  ASSERT_EQ(world::compare_world_states(wm, truth, false, rows), 2);
+  EXPECT_FALSE(rows[0].play_on);
+  truth.play_mode = PlayMode::PlayOn;
+  world::compare_world_states(wm, truth, false, rows);
+  EXPECT_TRUE(rows[1].play_on);
+
+  const std::string path = ::testing::TempDir() + "accuracy_play_on.csv";
+  {
+    std::ofstream f(path);
+    world::AccuracyRecorder rec(f);
+    truth.play_mode = PlayMode::KickIn_l;
+    rec.record(wm, truth, false);
+    truth.play_mode = PlayMode::PlayOn;
+    rec.record(wm, truth, false);
+    f << "7,ball,b,0,0,5,3,3,1,0,-1\n";  // a line of the 11-column layout: play_on unknown, kept
+  }
+  std::vector<world::AccuracyRow> read;
+  std::string error;
+  ASSERT_TRUE(wm_accuracy::read_accuracy_csv(path, read, error)) << error;
+  ASSERT_EQ(read.size(), 5u);
+  EXPECT_FALSE(read[0].play_on);
+  EXPECT_FALSE(read[1].play_on);
+  EXPECT_TRUE(read[2].play_on);
+  EXPECT_TRUE(read[3].play_on);
+  EXPECT_TRUE(read[4].play_on);
+  EXPECT_EQ(read[4].time, 7);
+  {
+    std::ofstream f(path);
+    f << "7,ball,b,0,0,5,3,3,1,0\n";
+  }
+  read.clear();
+  EXPECT_FALSE(wm_accuracy::read_accuracy_csv(path, read, error));
+  EXPECT_NE(error.find(":1: expected 11 or 12 fields"), std::string::npos) << error;
 }
 
 TEST(Accuracy, SummaryStatisticsAndBands) {

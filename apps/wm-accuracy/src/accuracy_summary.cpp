@@ -120,11 +120,12 @@ bool read_accuracy_csv(const std::string& path, std::vector<world::AccuracyRow>&
     if (no == 1 && line.rfind("time,", 0) == 0) continue;
     if (line.empty()) continue;
     std::istringstream ls(line);
-    std::string f[11];
+    // 11 fields in files written before the play_on column existed (play_on unknown: kept).
+    std::string f[12];
     int k = 0;
-    while (k < 11 && std::getline(ls, f[k], ',')) ++k;
-    if (k != 11) {
-      error = path + ":" + std::to_string(no) + ": expected 11 fields, got " + std::to_string(k);
+    while (k < 12 && std::getline(ls, f[k], ',')) ++k;
+    if (k != 11 && k != 12) {
+      error = path + ":" + std::to_string(no) + ": expected 11 or 12 fields, got " + std::to_string(k);
       return false;
     }
     world::AccuracyRow r;
@@ -149,6 +150,7 @@ bool read_accuracy_csv(const std::string& path, std::vector<world::AccuracyRow>&
       r.pos_err = std::stod(f[8]);
       r.vel_err = std::stod(f[9]);
       r.body_err = std::stod(f[10]);
+      r.play_on = k < 12 || f[11] == "1";
     } catch (const std::exception&) {
       error = path + ":" + std::to_string(no) + ": bad number";
       return false;

@@ -1,7 +1,8 @@
 // fullback-wm-accuracy: replays a recorded transcript (with fullstate) through the noisy and
 // the fullstate world model, writes the per-cycle accuracy CSV and prints the summary.
 //   fullback-wm-accuracy TRANSCRIPT [--csv OUT.csv] [--play-on]
-//   fullback-wm-accuracy --summarize IN.csv
+//   fullback-wm-accuracy --summarize IN.csv [--summarize IN2.csv ...] [--play-on]
+// (the CSVs of one game's players, e.g. fullback-player --wm-accuracy-dir, summarised together)
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -16,16 +17,17 @@
 using namespace fullback;
 
 int main(int argc, char** argv) {
-  std::string transcript, csv_out, summarize_in;
+  std::string transcript, csv_out;
+  std::vector<std::string> summarize_in;
   bool play_on_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--csv" && i + 1 < argc) csv_out = argv[++i];
-    else if (a == "--summarize" && i + 1 < argc) summarize_in = argv[++i];
+    else if (a == "--summarize" && i + 1 < argc) summarize_in.push_back(argv[++i]);
     else if (a == "--play-on") play_on_only = true;
     else if (a == "-h" || a == "--help") {
       std::cout << "usage: fullback-wm-accuracy TRANSCRIPT [--csv OUT.csv] [--play-on]\n"
-                   "       fullback-wm-accuracy --summarize IN.csv\n";
+                   "       fullback-wm-accuracy --summarize IN.csv [--summarize IN2.csv ...] [--play-on]\n";
       return 0;
     } else if (transcript.empty() && a[0] != '-') transcript = a;
     else {
@@ -36,10 +38,13 @@ int main(int argc, char** argv) {
   std::vector<world::AccuracyRow> rows;
   std::string error;
   if (!summarize_in.empty()) {
-    if (!wm_accuracy::read_accuracy_csv(summarize_in, rows, error)) {
-      std::cerr << "fullback-wm-accuracy: " << error << "\n";
-      return 1;
+    for (const std::string& path : summarize_in) {
+      if (!wm_accuracy::read_accuracy_csv(path, rows, error)) {
+        std::cerr << "fullback-wm-accuracy: " << error << "\n";
+        return 1;
+      }
     }
+    if (play_on_only) std::erase_if(rows, [](const world::AccuracyRow& r) { return !r.play_on; });
   } else {
     if (transcript.empty()) {
       std::cerr << "fullback-wm-accuracy: no transcript given (see --help)\n";

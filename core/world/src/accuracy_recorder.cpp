@@ -109,11 +109,12 @@ int compare_world_states(const WorldState& wm, const WorldState& truth, bool see
   for (int i = 0; i < truth.player_count && n < static_cast<int>(out.size()); ++i)
     out[static_cast<std::size_t>(n++)] =
         player_row(wm, truth, seen, truth.players[static_cast<std::size_t>(i)], match[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)].play_on = truth.play_mode == PlayMode::PlayOn;
   return n;
 }
 
 AccuracyRecorder::AccuracyRecorder(std::ostream& csv) : os_(&csv) {
-  *os_ << "time,kind,id,seen,ident,true_dist,pos_count,vel_count,pos_err,vel_err,body_err\n";
+  *os_ << "time,kind,id,seen,ident,true_dist,pos_count,vel_count,pos_err,vel_err,body_err,play_on\n";
 }
 
 void AccuracyRecorder::write_row(std::ostream& os, const AccuracyRow& r) {
@@ -122,7 +123,7 @@ void AccuracyRecorder::write_row(std::ostream& os, const AccuracyRow& r) {
   if (r.kind == AccuracyRow::Kind::Ball) os << "b";
   else os << side_char(r.side) << r.unum;
   os << ',' << (r.seen ? 1 : 0) << ',' << (r.identified ? 1 : 0) << ',' << r.true_dist << ',' << r.pos_count << ',' << r.vel_count << ',' << r.pos_err
-     << ',' << r.vel_err << ',' << r.body_err << '\n';
+     << ',' << r.vel_err << ',' << r.body_err << ',' << (r.play_on ? 1 : 0) << '\n';
 }
 
 void AccuracyRecorder::record(const WorldState& wm, const WorldState& truth, bool seen) {
