@@ -8,6 +8,7 @@ add_library(fullback_protocol STATIC
   src/see_global_parser.cpp
   src/param_parser.cpp
   src/encoder.cpp
+  src/team_message.cpp
 )
 add_library(Fullback::protocol ALIAS fullback_protocol)
 set_target_properties(fullback_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON)

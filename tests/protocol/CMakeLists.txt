@@ -5,6 +5,7 @@ add_executable(protocol_test
   decoder_edge_test.cpp
   encoder_test.cpp
   landmarks_test.cpp
+  team_message_test.cpp
 )
 target_link_libraries(protocol_test PRIVATE fullback_protocol fullback_warnings GTest::gtest_main)
 target_compile_definitions(protocol_test PRIVATE FULLBACK_TEST_DATA_DIR="${FULLBACK_TEST_DATA_DIR}")
