@@ -12,6 +12,7 @@ add_library(fullback_world STATIC
   src/fullstate_world_model.cpp
   src/accuracy_recorder.cpp
   src/belief_recorder.cpp
+  src/team_talk.cpp
 )
 add_library(Fullback::world ALIAS fullback_world)
 set_target_properties(fullback_world PROPERTIES POSITION_INDEPENDENT_CODE ON)

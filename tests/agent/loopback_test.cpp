@@ -169,7 +169,11 @@ TEST(Loopback, SynchModeAnswersThinkWithCommandsAndDone) {
     const auto reply = server.recv_game(2000);
     ASSERT_TRUE(reply) << "no answer to think " << thinks;
     EXPECT_TRUE(server.last_was_nul_terminated());
-    EXPECT_TRUE(reply->ends_with("(done)")) << *reply;
+    // (done) ends the commands; only a say (the team talk) may follow it, as in helios-base.
+    const std::size_t done = reply->find("(done)");
+    ASSERT_NE(done, std::string::npos) << *reply;
+    const std::string_view after = std::string_view(*reply).substr(done + 6);
+    EXPECT_TRUE(after.empty() || (after.starts_with("(say \"") && after.ends_with("\")"))) << *reply;
     EXPECT_LE(body_commands(*reply), 1) << *reply;
     if (body_commands(*reply) == 1) ++with_body;
   }

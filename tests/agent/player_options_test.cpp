@@ -25,13 +25,15 @@ TEST(PlayerOptions, Defaults) {
   EXPECT_EQ(p.options.log_level, LogLevel::Warn);
   EXPECT_EQ(p.options.server_wait_seconds, 5);
   EXPECT_EQ(p.options.connect_port(), 6000);
+  EXPECT_TRUE(p.options.team_talk);
 }
 
 TEST(PlayerOptions, AllOptions) {
   const auto p = parse({"--host", "localhost", "--port=7000", "--team", "Red_1", "--goalie", "--version", "18",
                         "--log-level", "debug", "--log-dir", "/tmp/x", "--team-config", "team.toml", "--reconnect", "4",
-                        "--server-wait", "2.5", "--wm-accuracy-dir", "/tmp/acc", "--belief-log", "/tmp/bel"});
+                        "--server-wait", "2.5", "--wm-accuracy-dir", "/tmp/acc", "--belief-log", "/tmp/bel", "--no-team-talk"});
   ASSERT_EQ(p.outcome, ParsedOptions::Outcome::Run) << p.error;
+  EXPECT_FALSE(p.options.team_talk);
   EXPECT_EQ(p.options.host, "localhost");
   EXPECT_EQ(p.options.port, 7000);
   EXPECT_EQ(p.options.team, "Red_1");

@@ -7,6 +7,7 @@ add_executable(world_test
   accuracy_test.cpp
   belief_recorder_test.cpp
   replay_test.cpp
+  team_talk_test.cpp
 )
 target_link_libraries(world_test PRIVATE fullback_world fullback_wm_replay fullback_warnings GTest::gtest_main)
 target_compile_definitions(world_test PRIVATE FULLBACK_WORLD_TEST_DATA="${FULLBACK_TEST_DATA_DIR}/world")

@@ -7,6 +7,7 @@
 #include <fullback/test/counting_new.h>
 #include <fullback/world/world_model.h>
 #include <fullback/world/belief_recorder.h>
+#include <fullback/world/team_talk.h>
 
 #include <filesystem>
 
@@ -33,12 +34,28 @@ TEST(WorldAllocations, NoneOnceWarm) {
       wm.update_hear(h);
       fwm.update_hear(h);
     }
+    // The team talk path too: a teammate's report of the true ball, merged, and our own say.
+    if (fwm.has_data()) {
+      protocol::TeamMessage m;
+      m.ball = {fwm.state().ball.pos, fwm.state().ball.vel, static_cast<int>(i % 3), fwm.state().ball.pos};
+      const protocol::TeamMessageText text = protocol::encode_team_message(m);
+      protocol::HearMessage h;
+      h.time = c.sense_body.time;
+      h.sender = protocol::HearMessage::Sender::Teammate;
+      h.unum = t->unum == 2 ? 3 : 2;
+      h.text = text.view();
+      wm.update_hear(h);
+    }
     wm.prepare_decision();
     fwm.prepare_decision();
+    CommandSet said;
+    if (const auto text = world::compose_team_message(wm.state(), said)) said.say = Say{text->view()};
+    said.attention = AttentionTo{true, world::attention_target(wm.state())};
     if (i >= 20) during += fullback::test::new_calls() - before;
   }
   EXPECT_EQ(during, 0);
   EXPECT_TRUE(wm.state().valid);
+  EXPECT_GT(wm.heard_balls_used(), 0);
 }
 
 // Recording beliefs each cycle (--belief-log) allocates nothing once the file is open, flushes

@@ -104,6 +104,8 @@ ParsedOptions parse_player_options(std::span<const std::string_view> args) {
     } else if (name == "--belief-log") {
       if (!take(v) || v.empty()) return fail("--belief-log needs a directory");
       o.belief_log_dir = std::string(v);
+    } else if (name == "--no-team-talk") {
+      o.team_talk = false;
     } else if (name == "--team-config") {
       if (!take(v) || v.empty()) return fail("--team-config needs a file");
       o.team_config = std::string(v);
@@ -157,6 +159,9 @@ std::string player_usage(std::string_view program) {
                           against the fullstate truth to DIR/<team>-<unum>.wm.csv
       --belief-log DIR    write what the world model believes each cycle (ball, players,
                           their counts) to DIR/<team>-<unum>.belief for fullback-replay --beliefs
+      --no-team-talk      say nothing and set no attentionto unless the decision does (by
+                          default a player says the ball he sees, or the players near it,
+                          and listens first to the teammate nearest the ball)
       --server-wait SEC   give up when the server is silent this long (default 5)
       --init-attempts N   init datagrams to send before giving up (default 5)
       --init-timeout SEC  wait per init attempt (default 1)

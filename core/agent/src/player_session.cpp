@@ -7,6 +7,7 @@
 #include <fstream>
 #include <optional>
 #include <string_view>
+#include <variant>
 
 #include <fullback/agent/command_legalizer.h>
 #include <fullback/agent/command_tracker.h>
@@ -19,6 +20,7 @@
 #include <fullback/world/accuracy_recorder.h>
 #include <fullback/world/belief_recorder.h>
 #include <fullback/world/fullstate_world_model.h>
+#include <fullback/world/team_talk.h>
 #include <fullback/world/world_model.h>
 
 namespace fullback::agent {
@@ -60,6 +62,7 @@ struct PlayerSession::Impl {
   int arm_movable = 0;
   int stopped = 0;              // steps at the same cycle number, for the log stamp
   int last_time = -1;
+  int attention_sent = 0;       // the attentionto target the server has (0: none)
   double last_sense_at = 0;
   DecisionTrigger pending = DecisionTrigger::None;
   CommandSet sent_since_sense;  // what the world model dead-reckons with
@@ -310,6 +313,7 @@ struct PlayerSession::Impl {
       cmds.clear();
       log.write(LogLevel::Error, "decide", "decision maker threw");
     }
+    if (opt.team_talk) add_team_talk(cmds);
     LegalityContext ctx;
     ctx.protocol_version = opt.version;
     ctx.goalie = opt.goalie;
@@ -339,6 +343,20 @@ struct PlayerSession::Impl {
     log.write(LogLevel::Debug, "decide", "%s %.2fms: %.*s",
               trigger == DecisionTrigger::Think ? "think" : trigger == DecisionTrigger::See ? "see" : "deadline",
               end - start, static_cast<int>(text.size()), text.data());
+  }
+
+  // The default say and attentionto (fullback/world/team_talk.h), where the decision set none.
+  void add_team_talk(CommandSet& cmds) {
+    const WorldState& w = wm.state();
+    if (!cmds.say) {
+      if (const auto text = world::compose_team_message(w, cmds)) cmds.say = Say{text->view()};
+    }
+    if (std::holds_alternative<std::monostate>(cmds.attention)) {
+      const int target = world::attention_target(w);
+      if (target > 0 && target != attention_sent) cmds.attention = AttentionTo{true, target};
+    }
+    if (const AttentionTo* a = std::get_if<AttentionTo>(&cmds.attention)) attention_sent = a->unum;
+    else if (std::holds_alternative<AttentionToOff>(cmds.attention)) attention_sent = 0;
   }
 
   int loop() {

@@ -110,6 +110,47 @@ void ObjectFilter::update_velocity(Vec2 vel, double var) {
   p_ = (Eigen::Matrix4d::Identity() - k * h) * p_;
 }
 
+bool ObjectFilter::update_cartesian(Vec2 pos, double pos_var, Vec2 vel, double vel_var, double gate_chi2) {
+  const bool with_vel = vel_var > 0;
+  if (!initialized_) {
+    reset(pos, pos_var, with_vel ? vel : Vec2{}, with_vel ? vel_var : 4.0);
+    return true;
+  }
+  const Eigen::Vector2d d(pos.x - x_(0), pos.y - x_(1));
+  Eigen::Matrix2d sp = p_.topLeftCorner<2, 2>();
+  sp(0, 0) += pos_var;
+  sp(1, 1) += pos_var;
+  bool consistent = d.dot(sp.inverse() * d) <= gate_chi2;
+  if (with_vel) {
+    const Eigen::Vector2d dv(vel.x - x_(2), vel.y - x_(3));
+    Eigen::Matrix2d sv = p_.bottomRightCorner<2, 2>();
+    sv(0, 0) += vel_var;
+    sv(1, 1) += vel_var;
+    if (dv.dot(sv.inverse() * dv) > gate_chi2) consistent = false;
+  }
+  if (!consistent) {
+    reset(pos, pos_var, with_vel ? vel : this->vel(), with_vel ? vel_var : 4.0);
+    return false;
+  }
+  if (with_vel) {
+    Eigen::Matrix4d r = Eigen::Matrix4d::Zero();
+    r(0, 0) = r(1, 1) = pos_var;
+    r(2, 2) = r(3, 3) = vel_var;
+    const Eigen::Vector4d y(pos.x - x_(0), pos.y - x_(1), vel.x - x_(2), vel.y - x_(3));
+    const Eigen::Matrix4d k = p_ * (p_ + r).inverse();
+    x_ += k * y;
+    p_ = (Eigen::Matrix4d::Identity() - k) * p_;
+  } else {
+    Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();
+    h(0, 0) = h(1, 1) = 1.0;
+    const Eigen::Matrix<double, 4, 2> k = p_ * h.transpose() * sp.inverse();
+    x_ += k * d;
+    p_ = (Eigen::Matrix4d::Identity() - k * h) * p_;
+  }
+  p_ = 0.5 * (p_ + p_.transpose());
+  return true;
+}
+
 bool ObjectFilter::update(const PolarSighting& s, double gate_chi2) {
   const Vec2 zp = sighting_position(s);
   // Position noise: distance interval along the line of sight, direction rounding across it,

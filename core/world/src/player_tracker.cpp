@@ -152,6 +152,49 @@ void PlayerTracker::observe(const PlayerSighting* sightings, int count, const Pl
   }
 }
 
+void PlayerTracker::hear(TeamTag team, int unum, Vec2 pos, double pos_var, int count) {
+  if (team == TeamTag::Unknown || unum < 1 || unum > 11) return;
+  TrackedPlayer* target = nullptr;
+  for (TrackedPlayer& t : tracks_) {
+    if (t.active && t.team == team && t.unum == unum) { target = &t; break; }
+  }
+  if (!target) {
+    // An anonymous (or team-only) memory where the report puts the player takes its identity.
+    double best = 0;
+    for (TrackedPlayer& t : tracks_) {
+      if (!t.active || t.unum > 0 || (t.team != TeamTag::Unknown && t.team != team)) continue;
+      const double r = radius_base_ + radius_per_cycle_ * std::min(t.pos_count, radius_cycles_cap_);
+      const double d = t.filter.pos().dist(pos) / r;
+      if (d < 1.0 && (!target || d < best)) { target = &t; best = d; }
+    }
+  }
+  if (target) {
+    if (target->pos_count <= count) return;
+    target->team = team;
+    target->unum = unum;
+    target->unum_count = std::min(target->unum_count, count);
+    target->filter.update_cartesian(pos, pos_var, {}, 0.0);
+    target->pos_count = count;
+    target->unseen_in_view = 0;
+    return;
+  }
+  int slot = -1, stalest = count;
+  for (int i = 0; i < kCapacity; ++i) {
+    const TrackedPlayer& t = tracks_[static_cast<std::size_t>(i)];
+    if (!t.active) { slot = i; break; }
+    if (t.pos_count > stalest) { stalest = t.pos_count; slot = i; }
+  }
+  if (slot < 0) return;
+  TrackedPlayer& t = tracks_[static_cast<std::size_t>(slot)];
+  t = TrackedPlayer{};
+  t.active = true;
+  t.team = team;
+  t.unum = unum;
+  t.unum_count = count;
+  t.filter.reset(pos, pos_var, {}, 0.25);
+  t.pos_count = count;
+}
+
 void PlayerTracker::remove_ghosts(Vec2 self_pos, double face, double view_angle, double visible_distance) {
   for (TrackedPlayer& t : tracks_) {
     if (!t.active || t.matched) continue;

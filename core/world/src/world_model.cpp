@@ -112,6 +112,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   if (pos_count_ < kNeverSeen) ++pos_count_;
   if (body_count_ < kNeverSeen) ++body_count_;
   predict_ball_and_players(sb, last_sent, ran.kicked);
+  kicked_last_step_ = ran.kicked;
   update_stamina(sb, first);
   copy_body_sensor(sb);
   have_sense_body_ = true;
@@ -413,6 +414,10 @@ void WorldModel::consume_heard() {
 
 void WorldModel::update_hear(const protocol::HearMessage& hear) {
   consume_heard();
+  if (hear.sender == protocol::HearMessage::Sender::Teammate && !hear.partial && hear.unum >= 1 && hear.unum <= 11 &&
+      hear.unum != state_.self.unum && have_pos_) {
+    if (const std::optional<protocol::TeamMessage> m = protocol::decode_team_message(hear.text)) merge_team_message(hear.unum, *m);
+  }
   const PlayMode before = state_.play_mode;
   apply_hear(state_, cards_, hear, state_.self.side == Side::Neutral ? Side::Left : state_.self.side);
   if (hear.sender == protocol::HearMessage::Sender::Referee && state_.self.goalie) {
@@ -428,6 +433,49 @@ void WorldModel::update_hear(const protocol::HearMessage& hear) {
       ball_.stop();
     }
   }
+}
+
+// A teammate's message was said in the previous cycle (docs/physics.md §11): its contents are
+// one step older here than at the speaker, except in stoppages, where time stands still.
+void WorldModel::merge_team_message(int speaker, const protocol::TeamMessage& m) {
+  const int steps = state_.play_mode == PlayMode::PlayOn ? 1 : 0;
+  const double motion = params_->server.player_speed_max * static_cast<double>(steps);
+  if (m.kind == protocol::TeamMessage::Kind::Ball) {
+    // The speaker's own position: his localisation is good, he may have moved a step since.
+    players_.hear(TeamTag::Ours, speaker, m.ball.speaker_pos, 0.25 * 0.25 / 3.0 + 0.25 * motion * motion, steps);
+    merge_heard_ball(m.ball);
+    return;
+  }
+  for (const protocol::HeardPlayer& p : m.players) {
+    if (p.ours && p.unum == state_.self.unum) continue;
+    const int count = p.age + steps;
+    const double move = params_->server.player_speed_max * 0.6 * static_cast<double>(count);
+    players_.hear(p.ours ? TeamTag::Ours : TeamTag::Theirs, p.unum, p.pos, 0.125 * 0.125 / 3.0 + 0.3 * 0.3 + move * move, count);
+  }
+}
+
+void WorldModel::merge_heard_ball(const protocol::HeardBall& b) {
+  const ServerParams& sp = params_->server;
+  const bool moving = state_.play_mode == PlayMode::PlayOn;
+  const int age = b.age + (moving ? 1 : 0);
+  // Fresher than ours only; and after our own kick the report predates the kick.
+  if (ball_.initialized() && age >= ball_pos_count_) return;
+  if (kicked_last_step_ || holding_ball_) return;
+  Vec2 pos = b.pos, vel = b.vel;
+  if (moving) {
+    pos += vel;
+    vel = vel * sp.ball_decay;
+  }
+  // The speaker's sighting error grows with his distance to the ball (distance quantisation,
+  // his localisation); each cycle he predicted instead of seeing adds an unknown kick's worth.
+  const double d = b.speaker_pos.dist(b.pos);
+  const double pos_sd = 0.05 + 0.02 * d + 0.4 * b.age;
+  const double vel_sd = 0.04 + 0.006 * d + 0.3 * b.age;
+  ball_.update_cartesian(pos, pos_sd * pos_sd, vel, vel_sd * vel_sd, 9.0);
+  ball_.clamp_speed(sp.ball_speed_max * sp.ball_decay);
+  ball_pos_count_ = age;
+  ball_vel_count_ = std::min(ball_vel_count_, age);
+  ++heard_balls_used_;
 }
 
 void WorldModel::update_change_player_type(const protocol::ChangePlayerTypeMessage& m) {

@@ -23,6 +23,7 @@ struct PlayerOptions {
   std::string team_config;      ///< team configuration file, for a configured DecisionMaker
   std::string wm_accuracy_dir;  ///< non-empty: per-cycle WM-vs-FWM error CSV <team>-<unum>.wm.csv there
   std::string belief_log_dir;   ///< non-empty: per-cycle WM beliefs <team>-<unum>.belief there (replay overlay)
+  bool team_talk = true;        ///< say the ball / players and listen to the teammate nearest the ball
   double server_wait_seconds = 5;  ///< no message for this long: the server is gone
   int init_attempts = 5;        ///< init datagrams sent before giving up
   double init_timeout_seconds = 1; ///< wait for an init reply, per attempt

@@ -41,6 +41,11 @@ class ObjectFilter {
   /// the filter was re-initialised from it (a kick, a teleport or a wrong match).
   bool update(const PolarSighting& s, double gate_chi2 = 25.0);
 
+  /// Update from a position (and, with `vel_var` > 0, a velocity) measured in x/y with the given
+  /// per-axis variances, e.g. a teammate's report. Returns false when the measurement was so far
+  /// from the estimate that the filter was re-initialised from it.
+  bool update_cartesian(Vec2 pos, double pos_var, Vec2 vel, double vel_var, double gate_chi2 = 9.0);
+
   /// Velocity-only update.
   void update_velocity(Vec2 vel, double var);
   /// The object is known to be at rest (the ball in a set play): velocity 0, position kept.

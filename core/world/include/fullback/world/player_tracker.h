@@ -74,6 +74,10 @@ class PlayerTracker {
   void age(const PlayerMotion& motion);
   /// Matches and applies the sightings of one see. `count` sightings in `sightings`.
   void observe(const PlayerSighting* sightings, int count, const PlayerMotion& motion);
+  /// A teammate's report of a player (team, number, position with per-axis variance, `count`
+  /// cycles old): updates that player's memory when the report is fresher than it, claims an
+  /// anonymous memory nearby, or starts a new one. Our own fresher sightings win.
+  void hear(TeamTag team, int unum, Vec2 pos, double pos_var, int count);
   /// Removes remembered players that lie well inside the view cone (or within the close
   /// distance) but were not seen in this see.
   void remove_ghosts(Vec2 self_pos, double face, double view_angle, double visible_distance);

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include <fullback/protocol/messages.h>
+#include <fullback/protocol/team_message.h>
 #include <fullback/sdk/commands.h>
 #include <fullback/sdk/world_state.h>
 #include <fullback/world/object_filter.h>
@@ -26,7 +27,9 @@ class WorldModel {
   void update_sense_body(const protocol::SenseBodyMessage& sb, const CommandSet& last_sent);
   void update_see(const protocol::SeeMessage& see);
   /// Play modes, goals, messages. state().heard holds the messages since the last
-  /// prepare_decision (up to kMaxHeard).
+  /// prepare_decision (up to kMaxHeard). A teammate's Fullback message
+  /// (fullback/protocol/team_message.h) is merged into the ball and players when it is fresher
+  /// than what we know.
   void update_hear(const protocol::HearMessage& hear);
   void update_change_player_type(const protocol::ChangePlayerTypeMessage& m);
   /// Derived fields: kickable, ball distance, tackle/catch probabilities, offside line,
@@ -37,6 +40,8 @@ class WorldModel {
   /// Diagnostics of the last self localisation (landmarks used, estimated variances).
   const SelfEstimate& last_localization() const { return last_loc_; }
   int last_see_time() const { return last_see_time_; }
+  /// Teammates' ball reports merged so far (diagnostics and tests).
+  int heard_balls_used() const { return heard_balls_used_; }
 
  private:
   /// Which of last cycle's commands the server executed (its sense_body counters grew).
@@ -64,6 +69,8 @@ class WorldModel {
   void export_state();
   void apply_kick_off_placement();
   void consume_heard();
+  void merge_team_message(int speaker, const protocol::TeamMessage& m);
+  void merge_heard_ball(const protocol::HeardBall& b);
   PlayerMotion player_motion() const;
   double self_decay() const;
 
@@ -97,6 +104,8 @@ class WorldModel {
   int ball_pos_count_ = kNeverSeen;
   int ball_vel_count_ = kNeverSeen;
   bool holding_ball_ = false;    // our goalie caught it
+  bool kicked_last_step_ = false; // our kick acted in the last step: teammates' reports predate it
+  int heard_balls_used_ = 0;
 
   // Other players.
   PlayerTracker players_;

@@ -1,0 +1,25 @@
+#pragma once
+// Who tells the team what (the default say policy, applied by the player session when the
+// decision itself said nothing). A listener hears one teammate message per cycle, the
+// attentionto target's first (docs/physics.md §11), so:
+//   * a player who sees the ball this cycle says it (position, velocity, his own position),
+//     unless his body command moves the ball (a kick, tackle or catch: his report would be
+//     outdated at once);
+//   * otherwise he reports the two identified players he sees nearest the ball;
+//   * everybody listens first to the teammate nearest the ball, who most likely sees it.
+// Messages: fullback/protocol/team_message.h. No allocation.
+#include <optional>
+
+#include <fullback/protocol/team_message.h>
+#include <fullback/sdk/commands.h>
+#include <fullback/sdk/world_state.h>
+
+namespace fullback::world {
+
+/// This cycle's message, or nothing when there is nothing fresh to tell.
+std::optional<protocol::TeamMessageText> compose_team_message(const WorldState& ws, const CommandSet& decided);
+
+/// The teammate to listen to first (his number), 0 when no teammate is known.
+int attention_target(const WorldState& ws);
+
+}  // namespace fullback::world

@@ -1,0 +1,72 @@
+#include <fullback/world/team_talk.h>
+
+#include <variant>
+
+namespace fullback::world {
+namespace {
+
+bool moves_ball(const BodyCommand& b) {
+  return std::holds_alternative<Kick>(b) || std::holds_alternative<Tackle>(b) || std::holds_alternative<Catch>(b);
+}
+
+bool identified(const PlayerInfo& p, Side our_side) {
+  return p.unum >= 1 && p.unum <= 11 && (p.side == our_side || p.side == opposite(our_side));
+}
+
+}  // namespace
+
+std::optional<protocol::TeamMessageText> compose_team_message(const WorldState& ws, const CommandSet& decided) {
+  if (!ws.valid || ws.self.unum < 1 || ws.self.unum > 11 || ws.self.side == Side::Neutral) return std::nullopt;
+  protocol::TeamMessage m;
+  if (ws.ball.pos_count == 0 && !moves_ball(decided.body)) {
+    m.kind = protocol::TeamMessage::Kind::Ball;
+    m.ball.pos = ws.ball.pos;
+    m.ball.vel = ws.ball.vel;
+    m.ball.age = 0;
+    m.ball.speaker_pos = ws.self.pos;
+    return protocol::encode_team_message(m);
+  }
+  // The two identified players seen now that are nearest the ball.
+  int first = -1, second = -1;
+  for (int i = 0; i < ws.player_count; ++i) {
+    const PlayerInfo& p = ws.players[static_cast<std::size_t>(i)];
+    if (p.pos_count != 0 || !identified(p, ws.self.side)) continue;
+    if (first < 0 || p.dist_from_ball < ws.players[static_cast<std::size_t>(first)].dist_from_ball) {
+      second = first;
+      first = i;
+    } else if (second < 0 || p.dist_from_ball < ws.players[static_cast<std::size_t>(second)].dist_from_ball) {
+      second = i;
+    }
+  }
+  if (first < 0) return std::nullopt;
+  if (second < 0) second = first;
+  m.kind = protocol::TeamMessage::Kind::Players;
+  const int picks[2] = {first, second};
+  for (int k = 0; k < 2; ++k) {
+    const PlayerInfo& p = ws.players[static_cast<std::size_t>(picks[k])];
+    protocol::HeardPlayer& h = m.players[static_cast<std::size_t>(k)];
+    h.ours = p.side == ws.self.side;
+    h.unum = p.unum;
+    h.pos = p.pos;
+    h.age = 0;
+  }
+  return protocol::encode_team_message(m);
+}
+
+int attention_target(const WorldState& ws) {
+  if (!ws.ball.pos_valid()) return 0;
+  int best = 0;
+  double best_d = 0;
+  for (int i = 0; i < ws.player_count; ++i) {
+    const PlayerInfo& p = ws.players[static_cast<std::size_t>(i)];
+    if (p.side != ws.self.side || p.unum < 1 || p.unum > 11 || p.unum == ws.self.unum || p.pos_count > 20) continue;
+    const double d = p.pos.dist(ws.ball.pos);
+    if (best == 0 || d < best_d) {
+      best = p.unum;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+}  // namespace fullback::world
