@@ -8,6 +8,7 @@ add_library(fullback_world STATIC
   src/referee_tracker.cpp
   src/derived_state.cpp
   src/self_motion.cpp
+  src/kick_model.cpp
   src/world_model.cpp
   src/fullstate_world_model.cpp
   src/accuracy_recorder.cpp

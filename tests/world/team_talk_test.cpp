@@ -160,6 +160,32 @@ TEST_F(TeamTalkTest, HeardPlayersAreAddedAndOursSeenNowWin) {
   EXPECT_EQ(theirs5, 1);
 }
 
+// docs/physics.md §7, measured: a ball 0.5 m ahead and (kick 100 0) travel 2.58911 in the first
+// step, then 2.43376.
+TEST_F(TeamTalkTest, OwnKickMovesTheBallByTheKickedVelocityFirst) {
+  wm.set_identity(Side::Left, 10, false, "Us");
+  protocol::SenseBodyMessage sb = test::make_sense_body(1, facing_ball);
+  wm.update_sense_body(sb, CommandSet{});
+  protocol::SeeMessage see = test::make_see(1, facing_ball);
+  test::set_ball(see, facing_ball, {0.5, 0.0});
+  wm.update_see(see);
+  wm.prepare_decision();
+  ASSERT_NEAR(wm.state().ball.pos.x, 0.5, 0.03);
+  CommandSet kick;
+  kick.body = Kick{100, 0};
+  // What this player says while kicking: the ball and the velocity his kick gives it.
+  const auto said = protocol::decode_team_message(compose_team_message(wm.state(), kick)->view());
+  ASSERT_TRUE(said);
+  ASSERT_EQ(said->kind, protocol::TeamMessage::Kind::Ball);
+  EXPECT_NEAR(said->ball.vel.x, 2.58911, 0.05);
+  sb = test::make_sense_body(2, facing_ball);
+  sb.kick_count = 1;
+  wm.update_sense_body(sb, kick);
+  wm.prepare_decision();
+  EXPECT_NEAR(wm.state().ball.pos.x, 0.5 + 2.58911, 0.05);
+  EXPECT_NEAR(wm.state().ball.vel.x, 2.43376, 0.05);
+}
+
 TEST(TeamTalkPolicy, SaysTheBallItSeesOrThePlayersNearIt) {
   GameParams params;
   WorldState ws;
@@ -186,6 +212,12 @@ TEST(TeamTalkPolicy, SaysTheBallItSeesOrThePlayersNearIt) {
   ws.players[2] = ws.players[0];
   ws.players[2].unum = 0;  // not identified: never reported
   ws.players[2].dist_from_ball = 0.5;
+  ws.players[3] = ws.players[1];
+  ws.players[3].unum = 2;
+  ws.players[3].pos = {1, 1};
+  ws.players[3].dist_from_ball = 1.5;
+  ws.player_count = 4;
+  ws.time = 0;  // (time + unum) % 3 == 0: this player's cycle for players reports
 
   CommandSet dash;
   dash.body = Dash{100, 0};
@@ -198,20 +230,28 @@ TEST(TeamTalkPolicy, SaysTheBallItSeesOrThePlayersNearIt) {
   EXPECT_LT(m->ball.vel.dist(ws.ball.vel), 0.01);
   EXPECT_LT(m->ball.speaker_pos.dist(ws.self.pos), 0.36);
 
-  // Kicking: the ball he sees is about to change; he reports the players nearest it instead.
+  // Tackling: the ball he sees is about to change unpredictably; he reports the players nearest it.
   CommandSet kick;
-  kick.body = Kick{80, 0};
+  kick.body = Tackle{0, std::nullopt};
   const auto k = protocol::decode_team_message(compose_team_message(ws, kick)->view());
   ASSERT_TRUE(k);
   ASSERT_EQ(k->kind, protocol::TeamMessage::Kind::Players);
   EXPECT_FALSE(k->players[0].ours);
   EXPECT_EQ(k->players[0].unum, 4);
   EXPECT_TRUE(k->players[1].ours);
-  EXPECT_EQ(k->players[1].unum, 9);
+  EXPECT_EQ(k->players[1].unum, 2);
+  // Players reports: only on his cycles, and never from the two of us nearest the ball (the
+  // ones others listen to first).
+  ws.time = 1;
+  EXPECT_FALSE(compose_team_message(ws, kick));
+  ws.time = 0;
+  ws.players[1].pos = {-20, 3};
+  EXPECT_FALSE(compose_team_message(ws, kick));
+  ws.players[1].pos = {6, 1};
 
   // Nothing fresh: nothing said.
   ws.ball.pos_count = 2;
-  for (int i = 0; i < 3; ++i) ws.players[static_cast<std::size_t>(i)].pos_count = 1;
+  for (int i = 0; i < 4; ++i) ws.players[static_cast<std::size_t>(i)].pos_count = 1;
   EXPECT_FALSE(compose_team_message(ws, dash));
   ws.valid = false;
   ws.ball.pos_count = 0;
@@ -219,8 +259,10 @@ TEST(TeamTalkPolicy, SaysTheBallItSeesOrThePlayersNearIt) {
 
   // Listen to the teammate nearest the ball.
   ws.valid = true;
+  EXPECT_EQ(attention_target(ws), 2);
+  ws.players[3].pos_count = 50;  // long unseen: not a reliable choice
   EXPECT_EQ(attention_target(ws), 9);
-  ws.players[1].pos_count = 50;  // long unseen: not a reliable choice
+  ws.players[1].pos_count = 50;
   EXPECT_EQ(attention_target(ws), 0);
 }
 

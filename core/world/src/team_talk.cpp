@@ -2,15 +2,28 @@
 
 #include <variant>
 
+#include <fullback/world/kick_model.h>
+
 namespace fullback::world {
 namespace {
 
-bool moves_ball(const BodyCommand& b) {
-  return std::holds_alternative<Kick>(b) || std::holds_alternative<Tackle>(b) || std::holds_alternative<Catch>(b);
+bool moves_ball_unpredictably(const BodyCommand& b) {
+  return std::holds_alternative<Tackle>(b) || std::holds_alternative<Catch>(b);
 }
 
 bool identified(const PlayerInfo& p, Side our_side) {
   return p.unum >= 1 && p.unum <= 11 && (p.side == our_side || p.side == opposite(our_side));
+}
+
+/// Teammates (known within 20 cycles) nearer the ball than self.
+int nearer_teammates(const WorldState& ws) {
+  const double mine = ws.self.pos.dist(ws.ball.pos);
+  int n = 0;
+  for (int i = 0; i < ws.player_count; ++i) {
+    const PlayerInfo& p = ws.players[static_cast<std::size_t>(i)];
+    if (p.side == ws.self.side && p.pos_count <= 20 && p.pos.dist(ws.ball.pos) < mine) ++n;
+  }
+  return n;
 }
 
 }  // namespace
@@ -18,14 +31,25 @@ bool identified(const PlayerInfo& p, Side our_side) {
 std::optional<protocol::TeamMessageText> compose_team_message(const WorldState& ws, const CommandSet& decided) {
   if (!ws.valid || ws.self.unum < 1 || ws.self.unum > 11 || ws.self.side == Side::Neutral) return std::nullopt;
   protocol::TeamMessage m;
-  if (ws.ball.pos_count == 0 && !moves_ball(decided.body)) {
+  if (ws.ball.pos_count == 0 && !moves_ball_unpredictably(decided.body)) {
     m.kind = protocol::TeamMessage::Kind::Ball;
     m.ball.pos = ws.ball.pos;
     m.ball.vel = ws.ball.vel;
+    // Kicking: the velocity the kick gives the ball, which the listeners' step then applies.
+    if (const Kick* k = std::get_if<Kick>(&decided.body); k && ws.params) {
+      if (const auto v = kicked_ball_velocity(ws.ball.pos, ws.ball.vel, ws.self.pos, ws.self.body, *k,
+                                              ws.params->type(ws.self.type_id), ws.params->server)) {
+        m.ball.vel = *v;
+      }
+    }
     m.ball.age = 0;
     m.ball.speaker_pos = ws.self.pos;
     return protocol::encode_team_message(m);
   }
+  // Players only from those nobody listens to first (not the two of us nearest the ball), and
+  // each on every third cycle: a listener whose first choice is silent takes a random speaker,
+  // and the ball seen by another one matters more than players.
+  if (!ws.ball.pos_valid() || nearer_teammates(ws) < 2 || (ws.time + ws.self.unum) % 3 != 0) return std::nullopt;
   // The two identified players seen now that are nearest the ball.
   int first = -1, second = -1;
   for (int i = 0; i < ws.player_count; ++i) {

@@ -7,6 +7,7 @@
 #include <fullback/sdk/geom/angle.h>
 #include <fullback/world/derived_state.h>
 #include <fullback/world/distance_interval.h>
+#include <fullback/world/kick_model.h>
 #include <fullback/world/self_motion.h>
 
 namespace fullback::world {
@@ -65,19 +66,8 @@ void WorldModel::predict_ball(const protocol::SenseBodyMessage& sb, bool kicked,
     // Our own kick acted on the ball state of last cycle (docs/physics.md §7).
     if (const Kick* k = std::get_if<Kick>(&last_sent.body)) {
       const PlayerType& type = params_->type(state_.self.type_id);
-      const Vec2 rel = ball_.pos() - pos_;
-      const double dist_ball = rel.length() - type.player_size - sp.ball_size;
-      if (dist_ball <= type.kickable_margin + 0.05) {
-        const double power = std::clamp(k->power, sp.minpower, sp.maxpower);
-        const double dir = std::clamp(k->dir, sp.minmoment, sp.maxmoment);
-        const double dir_diff = angle_diff_deg(rel.dir_deg(), body_) / 180.0;
-        const double eff = power * type.kick_power_rate *
-                           (1.0 - 0.25 * dir_diff - 0.25 * std::max(0.0, dist_ball) / type.kickable_margin);
-        Vec2 a = Vec2::polar(eff, body_ + dir);
-        if (a.length() > sp.ball_accel_max) a = a.with_length(sp.ball_accel_max);
-        Vec2 v = ball_.vel() / std::max(sp.ball_decay, 1e-3) + a;  // pre-decay velocity
-        if (v.length() > sp.ball_speed_max) v = v.with_length(sp.ball_speed_max);
-        ball_.set_vel(v * sp.ball_decay);
+      if (const std::optional<Vec2> v = kicked_ball_velocity(ball_.pos(), ball_.vel(), pos_before_step_, body_, *k, type, sp)) {
+        ball_.set_vel(*v);  // the step below moves the ball by it, then decays it
         ball_.inflate(0.02, 0.02);
       } else {
         accel_sigma = 0.3;
@@ -105,6 +95,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   state_.time = sb.time;
   consume_heard();
   const ExecutedCommands ran = executed_commands(sb, first);
+  pos_before_step_ = pos_;
   // Every sense_body follows exactly one server step: dead-reckon self, then ball and players.
   update_self_angles(sb, last_sent, ran, first);
   update_self_motion(sb, last_sent, ran);

@@ -93,6 +93,7 @@ class WorldModel {
   double speed_ = 0;             // last sense_body speed and direction (relative to head)
   double speed_dir_ = 0;
   Vec2 vel_;
+  Vec2 pos_before_step_;         // where our last kick was made from
   int pos_count_ = kNeverSeen;
   int body_count_ = kNeverSeen;
   CommandCounts counts_;
