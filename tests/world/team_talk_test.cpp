@@ -160,6 +160,42 @@ TEST_F(TeamTalkTest, HeardPlayersAreAddedAndOursSeenNowWin) {
   EXPECT_EQ(theirs5, 1);
 }
 
+TEST_F(TeamTalkTest, APlayerSeenKickingAtTheUnseenBallAgesItsEstimate) {
+  start();
+  look_away(2, 2);
+  ASSERT_EQ(wm.state().ball.pos_count, 1);
+  // At cycle 3 the ball (70 degrees to the right) is just outside the normal view cone, but an
+  // opponent next to it, inside the cone, is seen kicking.
+  const TruePose facing_side{{0.0, 0.0}, 70.0, 0.0};
+  wm.update_sense_body(test::make_sense_body(3, facing_side), CommandSet{});
+  protocol::SeeMessage see = test::make_see(3, facing_side);
+  protocol::SeenPlayer& kicker = test::add_player(see, facing_side, {9.0, 2.0}, "Them", 4);
+  kicker.kicking = true;
+  wm.update_see(see);
+  wm.prepare_decision();
+  EXPECT_GE(wm.state().ball.pos_count, 5);
+  EXPECT_GE(wm.state().ball.vel_count, 5);
+  // A teammate's report one cycle old is now fresher than ours and taken.
+  wm.update_sense_body(test::make_sense_body(4, facing_side), CommandSet{});
+  wm.update_hear(teammate_says(4, 7, ball_text({16.0, 2.0}, {1.0, 0.0}, 0, {14.0, 2.0})));
+  wm.prepare_decision();
+  EXPECT_EQ(wm.heard_balls_used(), 1);
+  EXPECT_NEAR(wm.state().ball.pos.x, 17.0, 0.3);
+  EXPECT_EQ(wm.state().ball.pos_count, 1);
+}
+
+TEST_F(TeamTalkTest, NobodyKickingLeavesTheEstimateAlone) {
+  start();
+  look_away(2, 2);
+  const TruePose facing_side{{0.0, 0.0}, 70.0, 0.0};
+  wm.update_sense_body(test::make_sense_body(3, facing_side), CommandSet{});
+  protocol::SeeMessage see = test::make_see(3, facing_side);
+  test::add_player(see, facing_side, {9.0, 2.0}, "Them", 4);
+  wm.update_see(see);
+  wm.prepare_decision();
+  EXPECT_EQ(wm.state().ball.pos_count, 2);
+}
+
 // docs/physics.md §7, measured: a ball 0.5 m ahead and (kick 100 0) travel 2.58911 in the first
 // step, then 2.43376.
 TEST_F(TeamTalkTest, OwnKickMovesTheBallByTheKickedVelocityFirst) {

@@ -391,6 +391,19 @@ void WorldModel::update_players_from_see(const protocol::SeeMessage& see, double
     s.kicking = p.kicking;
   }
   players_.observe(sightings_.data(), n, player_motion());
+  // Someone seen kicking or tackling where our unseen ball is: its velocity is no longer the one
+  // we predict with. Widen the estimate and age it, so a sighting or a teammate's report
+  // replaces it rather than being averaged with it.
+  if (!see.has_ball && ball_.initialized()) {
+    for (int i = 0; i < n; ++i) {
+      const PlayerSighting& s = sightings_[static_cast<std::size_t>(i)];
+      if (!(s.kicking || s.tackling) || sighting_position(s.polar).dist(ball_.pos()) > 2.5) continue;
+      ball_.inflate(1.0, 2.0);
+      ball_pos_count_ = std::max(ball_pos_count_, 5);
+      ball_vel_count_ = std::max(ball_vel_count_, 5);
+      break;
+    }
+  }
   players_.remove_ghosts(pos_, face, visible_angle_deg(state_.self.view_width, sp.visible_angle), sp.visible_distance);
 }
 
