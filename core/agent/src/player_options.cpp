@@ -105,6 +105,9 @@ const char* apply_output_option(std::string_view name, OptionValue& a, PlayerOpt
   } else if (name == "--belief-log") {
     if (!a.take(v) || v.empty()) return "--belief-log needs a directory";
     o.belief_log_dir = std::string(v);
+  } else if (name == "--no-team-talk") {
+    if (!a.flag()) return "--no-team-talk takes no value";
+    o.team_talk = false;
   } else if (name == "--team-config") {
     if (!a.take(v) || v.empty()) return "--team-config needs a file";
     o.team_config = std::string(v);
@@ -187,6 +190,9 @@ std::string player_usage(std::string_view program) {
                           against the fullstate truth to DIR/<team>-<unum>.wm.csv
       --belief-log DIR    write what the world model believes each cycle (ball, players,
                           their counts) to DIR/<team>-<unum>.belief for fullback-replay --beliefs
+      --no-team-talk      say nothing and set no attentionto unless the decision does (by
+                          default a player says the ball he sees, or the players near it,
+                          and listens first to the teammate nearest the ball)
       --server-wait SEC   give up when the server is silent this long (default 5)
       --init-attempts N   init datagrams to send before giving up (default 5)
       --init-timeout SEC  wait per init attempt (default 1)

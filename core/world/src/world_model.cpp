@@ -7,6 +7,7 @@
 #include <fullback/sdk/geom/angle.h>
 #include <fullback/world/derived_state.h>
 #include <fullback/world/distance_interval.h>
+#include <fullback/world/kick_model.h>
 #include <fullback/world/self_motion.h>
 
 namespace fullback::world {
@@ -65,19 +66,8 @@ void WorldModel::predict_ball(const protocol::SenseBodyMessage& sb, bool kicked,
     // Our own kick acted on the ball state of last cycle (docs/physics.md §7).
     if (const Kick* k = std::get_if<Kick>(&last_sent.body)) {
       const PlayerType& type = params_->type(state_.self.type_id);
-      const Vec2 rel = ball_.pos() - pos_;
-      const double dist_ball = rel.length() - type.player_size - sp.ball_size;
-      if (dist_ball <= type.kickable_margin + 0.05) {
-        const double power = std::clamp(k->power, sp.minpower, sp.maxpower);
-        const double dir = std::clamp(k->dir, sp.minmoment, sp.maxmoment);
-        const double dir_diff = angle_diff_deg(rel.dir_deg(), body_) / 180.0;
-        const double eff = power * type.kick_power_rate *
-                           (1.0 - 0.25 * dir_diff - 0.25 * std::max(0.0, dist_ball) / type.kickable_margin);
-        Vec2 a = Vec2::polar(eff, body_ + dir);
-        if (a.length() > sp.ball_accel_max) a = a.with_length(sp.ball_accel_max);
-        Vec2 v = ball_.vel() / std::max(sp.ball_decay, 1e-3) + a;  // pre-decay velocity
-        if (v.length() > sp.ball_speed_max) v = v.with_length(sp.ball_speed_max);
-        ball_.set_vel(v * sp.ball_decay);
+      if (const std::optional<Vec2> v = kicked_ball_velocity(ball_.pos(), ball_.vel(), pos_before_step_, body_, *k, type, sp)) {
+        ball_.set_vel(*v);  // the step below moves the ball by it, then decays it
         ball_.inflate(0.02, 0.02);
       } else {
         accel_sigma = 0.3;
@@ -105,6 +95,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   state_.time = sb.time;
   consume_heard();
   const ExecutedCommands ran = executed_commands(sb, first);
+  pos_before_step_ = pos_;
   // Every sense_body follows exactly one server step: dead-reckon self, then ball and players.
   update_self_angles(sb, last_sent, ran, first);
   update_self_motion(sb, last_sent, ran);
@@ -112,6 +103,7 @@ void WorldModel::update_sense_body(const protocol::SenseBodyMessage& sb, const C
   if (pos_count_ < kNeverSeen) ++pos_count_;
   if (body_count_ < kNeverSeen) ++body_count_;
   predict_ball_and_players(sb, last_sent, ran.kicked);
+  kicked_last_step_ = ran.kicked;
   update_stamina(sb, first);
   copy_body_sensor(sb);
   have_sense_body_ = true;
@@ -399,6 +391,19 @@ void WorldModel::update_players_from_see(const protocol::SeeMessage& see, double
     s.kicking = p.kicking;
   }
   players_.observe(sightings_.data(), n, player_motion());
+  // Someone seen kicking or tackling where our unseen ball is: its velocity is no longer the one
+  // we predict with. Widen the estimate and age it, so a sighting or a teammate's report
+  // replaces it rather than being averaged with it.
+  if (!see.has_ball && ball_.initialized()) {
+    for (int i = 0; i < n; ++i) {
+      const PlayerSighting& s = sightings_[static_cast<std::size_t>(i)];
+      if (!(s.kicking || s.tackling) || sighting_position(s.polar).dist(ball_.pos()) > 2.5) continue;
+      ball_.inflate(1.0, 2.0);
+      ball_pos_count_ = std::max(ball_pos_count_, 5);
+      ball_vel_count_ = std::max(ball_vel_count_, 5);
+      break;
+    }
+  }
   players_.remove_ghosts(pos_, face, visible_angle_deg(state_.self.view_width, sp.visible_angle), sp.visible_distance);
 }
 
@@ -413,6 +418,10 @@ void WorldModel::consume_heard() {
 
 void WorldModel::update_hear(const protocol::HearMessage& hear) {
   consume_heard();
+  if (hear.sender == protocol::HearMessage::Sender::Teammate && !hear.partial && hear.unum >= 1 && hear.unum <= 11 &&
+      hear.unum != state_.self.unum && have_pos_) {
+    if (const std::optional<protocol::TeamMessage> m = protocol::decode_team_message(hear.text)) merge_team_message(hear.unum, *m);
+  }
   const PlayMode before = state_.play_mode;
   apply_hear(state_, cards_, hear, state_.self.side == Side::Neutral ? Side::Left : state_.self.side);
   if (hear.sender == protocol::HearMessage::Sender::Referee && state_.self.goalie) {
@@ -428,6 +437,49 @@ void WorldModel::update_hear(const protocol::HearMessage& hear) {
       ball_.stop();
     }
   }
+}
+
+// A teammate's message was said in the previous cycle (docs/physics.md §11): its contents are
+// one step older here than at the speaker, except in stoppages, where time stands still.
+void WorldModel::merge_team_message(int speaker, const protocol::TeamMessage& m) {
+  const int steps = state_.play_mode == PlayMode::PlayOn ? 1 : 0;
+  const double motion = params_->server.player_speed_max * static_cast<double>(steps);
+  if (m.kind == protocol::TeamMessage::Kind::Ball) {
+    // The speaker's own position: his localisation is good, he may have moved a step since.
+    players_.hear(TeamTag::Ours, speaker, m.ball.speaker_pos, 0.25 * 0.25 / 3.0 + 0.25 * motion * motion, steps);
+    merge_heard_ball(m.ball);
+    return;
+  }
+  for (const protocol::HeardPlayer& p : m.players) {
+    if (p.ours && p.unum == state_.self.unum) continue;
+    const int count = p.age + steps;
+    const double move = params_->server.player_speed_max * 0.6 * static_cast<double>(count);
+    players_.hear(p.ours ? TeamTag::Ours : TeamTag::Theirs, p.unum, p.pos, 0.125 * 0.125 / 3.0 + 0.3 * 0.3 + move * move, count);
+  }
+}
+
+void WorldModel::merge_heard_ball(const protocol::HeardBall& b) {
+  const ServerParams& sp = params_->server;
+  const bool moving = state_.play_mode == PlayMode::PlayOn;
+  const int age = b.age + (moving ? 1 : 0);
+  // Fresher than ours only; and after our own kick the report predates the kick.
+  if (ball_.initialized() && age >= ball_pos_count_) return;
+  if (kicked_last_step_ || holding_ball_) return;
+  Vec2 pos = b.pos, vel = b.vel;
+  if (moving) {
+    pos += vel;
+    vel = vel * sp.ball_decay;
+  }
+  // The speaker's sighting error grows with his distance to the ball (distance quantisation,
+  // his localisation); each cycle he predicted instead of seeing adds an unknown kick's worth.
+  const double d = b.speaker_pos.dist(b.pos);
+  const double pos_sd = 0.05 + 0.02 * d + 0.4 * b.age;
+  const double vel_sd = 0.04 + 0.006 * d + 0.3 * b.age;
+  ball_.update_cartesian(pos, pos_sd * pos_sd, vel, vel_sd * vel_sd, 9.0);
+  ball_.clamp_speed(sp.ball_speed_max * sp.ball_decay);
+  ball_pos_count_ = age;
+  ball_vel_count_ = std::min(ball_vel_count_, age);
+  ++heard_balls_used_;
 }
 
 void WorldModel::update_change_player_type(const protocol::ChangePlayerTypeMessage& m) {
