@@ -129,7 +129,8 @@ TEST_F(TeamTalkTest, ForeignAndOwnMessagesChangeNothing) {
   helios.text = "RZXM TO5WT";  // a helios-base teammate (real traffic)
   wm.update_hear(helios);
   wm.update_hear(teammate_says(5, 10, ball_text({30, 0}, {}, 0, {29, 0})));  // our own number
-  protocol::HearMessage opp = teammate_says(5, 0, ball_text({30, 0}, {}, 0, {29, 0}));
+  const protocol::TeamMessageText opp_text = ball_text({30, 0}, {}, 0, {29, 0});  // outlives the view in opp
+  protocol::HearMessage opp = teammate_says(5, 0, opp_text);
   opp.sender = protocol::HearMessage::Sender::Opponent;
   wm.update_hear(opp);
   wm.prepare_decision();
