@@ -1,7 +1,6 @@
 # libfullback-sdk.so: the public face for plugin authors. Links nothing but the C++ runtime
 # (toml++ is a private dependency of the Params implementation).
 add_library(fullback_sdk SHARED
-  src/params.cpp
   src/types.cpp
   src/world_view.cpp
   src/actions.cpp

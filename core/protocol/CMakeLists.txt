@@ -15,7 +15,7 @@ set_target_properties(fullback_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fullback_protocol PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(fullback_protocol PUBLIC fullback_sdk PRIVATE fullback_warnings)
+target_link_libraries(fullback_protocol PUBLIC fullback_sdk PRIVATE fullback_param_wire fullback_warnings)
 
 if(FULLBACK_FUZZ)
   add_subdirectory(fuzz)

@@ -27,6 +27,6 @@ add_library(Fullback::sim_server ALIAS fullback_sim_server)
 target_include_directories(fullback_sim_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fullback_sim_server
   PUBLIC fullback_sim_core fullback_sdk Boost::headers Threads::Threads
-  PRIVATE ZLIB::ZLIB
+  PRIVATE ZLIB::ZLIB fullback_param_wire
   PRIVATE fullback_warnings)
 target_compile_features(fullback_sim_server PUBLIC cxx_std_20)

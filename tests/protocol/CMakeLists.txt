@@ -6,8 +6,9 @@ add_executable(protocol_test
   encoder_test.cpp
   landmarks_test.cpp
   team_message_test.cpp
+  param_table_test.cpp
 )
-target_link_libraries(protocol_test PRIVATE fullback_protocol fullback_warnings GTest::gtest_main)
+target_link_libraries(protocol_test PRIVATE fullback_protocol fullback_param_wire fullback_warnings GTest::gtest_main)
 target_compile_definitions(protocol_test PRIVATE FULLBACK_TEST_DATA_DIR="${FULLBACK_TEST_DATA_DIR}")
 gtest_discover_tests(protocol_test)
 

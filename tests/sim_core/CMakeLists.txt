@@ -1,6 +1,6 @@
 add_library(fullback_sim_core_testutil STATIC json_reader.cpp sexp.cpp fixture_replay.cpp scripted_match.cpp)
 target_include_directories(fullback_sim_core_testutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fullback_sim_core_testutil PUBLIC fullback_sim_core PRIVATE fullback_warnings)
+target_link_libraries(fullback_sim_core_testutil PUBLIC fullback_sim_core fullback_param_wire PRIVATE fullback_warnings)
 
 add_executable(sim_core_test
   fixture_replay_test.cpp

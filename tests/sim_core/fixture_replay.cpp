@@ -5,12 +5,16 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <fullback/param_wire/param_table.h>
 #include <fullback/sdk/geom/angle.h>
 
 #include "sexp.h"
 
 namespace fullback::sim::test {
 namespace {
+
+using param_wire::ParamSetResult;
+using param_wire::set_param;
 
 std::pair<Side, int> parse_player_key(const std::string& key) {
   if (key.size() < 2 || (key[0] != 'l' && key[0] != 'r')) throw std::runtime_error("bad player key " + key);

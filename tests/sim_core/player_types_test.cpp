@@ -6,12 +6,15 @@
 #include <fstream>
 #include <string>
 
+#include <fullback/param_wire/param_table.h>
 #include <fullback/sim/simulator.h>
 
 #include "sexp.h"
 
 namespace fullback::sim::test {
 namespace {
+
+using param_wire::set_param;
 
 std::vector<PlayerType> read_types(const std::string& path) {
   std::ifstream in(path);

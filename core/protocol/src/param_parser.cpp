@@ -1,10 +1,15 @@
 // (server_param (name value)...), (player_param ...), (player_type (id N)(name value)...):
-// every entry is applied with the sdk's set_param tables. Entries we cannot apply (unknown
+// every entry is applied with core/param_wire's tables. Entries we cannot apply (unknown
 // name, bad value, missing value) are counted, never fatal: a newer server may send more.
 #include "parsers.h"
 
+#include <fullback/param_wire/param_table.h>
+
 namespace fullback::protocol::detail {
 namespace {
+
+using param_wire::ParamSetResult;
+using param_wire::set_param;
 
 template <class Target>
 bool parse_entries(SexpTokenizer& c, Target& target, std::uint64_t& param_errors, ParseError& e) {

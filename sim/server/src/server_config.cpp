@@ -3,6 +3,8 @@
 #include <charconv>
 #include <string_view>
 
+#include <fullback/param_wire/param_table.h>
+
 namespace fullback::sim::server {
 namespace {
 
@@ -91,8 +93,9 @@ std::optional<ServerConfig> parse_server_args(std::span<const char* const> args,
       if (i + 1 < args.size()) value = args[++i];  // "server::name value" form
       else { error = "option '" + std::string(a) + "' needs a value"; return std::nullopt; }
     }
-    const ParamSetResult r = is_server ? set_param(cfg.params.server, name, value)
-                                       : set_param(cfg.params.player, name, value);
+    using param_wire::ParamSetResult;
+    const ParamSetResult r = is_server ? param_wire::set_param(cfg.params.server, name, value)
+                                       : param_wire::set_param(cfg.params.player, name, value);
     if (r == ParamSetResult::UnknownName) {
       error = "unknown parameter '" + std::string(is_server ? "server::" : "player::") + std::string(name) + "'";
       return std::nullopt;

@@ -1,16 +1,28 @@
-#include <fullback/sdk/params.h>
+#include <fullback/param_wire/param_table.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-namespace fullback {
+namespace fullback::param_wire {
 namespace {
 
 TEST(ParamTable, ServerTableIsSortedAndHasTheV19Entries) {
   const auto& t = server_param_table();
   EXPECT_TRUE(std::is_sorted(t.begin(), t.end(), [](auto& a, auto& b) { return a.name < b.name; }));
+  EXPECT_EQ(t.size(), 200u);
   EXPECT_EQ(std::count_if(t.begin(), t.end(), [](auto& e) { return e.since <= 18; }), 196);
+}
+
+TEST(ParamTable, PlayerTablesHoldEveryEntryOfTheirMessages) {
+  const auto& p = player_param_table();
+  EXPECT_EQ(p.size(), 29u);
+  EXPECT_TRUE(std::is_sorted(p.begin(), p.end(), [](auto& a, auto& b) { return a.name < b.name; }));
+  const auto& t = player_type_table();
+  ASSERT_EQ(t.size(), 30u);
+  EXPECT_EQ(t.front().name, "id");
+  EXPECT_EQ(t.back().name, "land_focus_dist_noise_rate");
+  EXPECT_EQ(std::count_if(t.begin(), t.end(), [](auto& e) { return e.since <= 18; }), 26);
 }
 
 TEST(ParamTable, SetsEveryKindFromWireText) {
@@ -53,4 +65,4 @@ TEST(ParamFormat, PrintsLikeIostreamDefaults) {
 }
 
 }  // namespace
-}  // namespace fullback
+}  // namespace fullback::param_wire
