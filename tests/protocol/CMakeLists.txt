@@ -7,9 +7,11 @@ add_executable(protocol_test
   landmarks_test.cpp
   team_message_test.cpp
   param_table_test.cpp
+  param_docs_test.cpp
 )
 target_link_libraries(protocol_test PRIVATE fullback_protocol fullback_param_wire fullback_warnings GTest::gtest_main)
-target_compile_definitions(protocol_test PRIVATE FULLBACK_TEST_DATA_DIR="${FULLBACK_TEST_DATA_DIR}")
+target_compile_definitions(protocol_test PRIVATE FULLBACK_TEST_DATA_DIR="${FULLBACK_TEST_DATA_DIR}"
+  FULLBACK_PROTOCOL_MD="${PROJECT_SOURCE_DIR}/docs/protocol.md")
 gtest_discover_tests(protocol_test)
 
 # Separate binary: it links the counting global operator new (tests/common).
