@@ -8,6 +8,7 @@ add_library(fullback_sdk SHARED
   src/behaviours.cpp
   src/predictor.cpp
   src/kick_decision.cpp
+  src/json_text.cpp
   src/features/schema.cpp
   src/features/extractor.cpp
   src/features/sorting.cpp

@@ -11,4 +11,4 @@ add_custom_command(OUTPUT ${_embedded}
 add_library(fullback_replay STATIC src/column_codec.cpp src/frame_log.cpp src/belief_log.cpp src/replay_page.cpp src/match_replays.cpp
             ${_embedded})
 target_include_directories(fullback_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fullback_replay PUBLIC fullback_match PRIVATE ZLIB::ZLIB fullback_warnings)
+target_link_libraries(fullback_replay PUBLIC fullback_match PRIVATE fullback_sdk ZLIB::ZLIB fullback_warnings)

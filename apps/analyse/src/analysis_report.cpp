@@ -5,6 +5,8 @@
 #include <ostream>
 #include <string_view>
 
+#include <fullback/sdk/json_text.h>
+
 namespace fullback::analysis {
 
 namespace {
@@ -21,15 +23,6 @@ std::string pct_of(int a, int b) { return b > 0 ? pct(static_cast<double>(a) / b
 std::string per(double v, int n) { return n > 0 ? f2(v / n) : "n/a"; }
 std::string pt(Point p) { return "(" + f1(p.x) + ", " + f1(p.y) + ")"; }
 
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') { out += '\\'; out += c; }
-    else if (static_cast<unsigned char>(c) < 0x20) out += fmt("\\u%04x", static_cast<unsigned char>(c));
-    else out += c;
-  }
-  return out + "\"";
-}
 std::string jpt(Point p) { return "[" + fmt("%.2f", p.x) + ", " + fmt("%.2f", p.y) + "]"; }
 
 const char* kind_name(AttackStep::Kind k) {

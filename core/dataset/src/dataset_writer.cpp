@@ -10,6 +10,7 @@
 #include <fullback/dataset/dataset_reader.h>
 #include <fullback/sdk/features/extractor.h>
 #include <fullback/sdk/features/schema.h>
+#include <fullback/sdk/json_text.h>
 
 namespace fullback::dataset {
 
@@ -35,14 +36,6 @@ void write_atomically(const fs::path& p, const std::string& text) {
   fs::rename(tmp, p);
 }
 
-std::string json_escape(std::string_view s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) o += c;
-  }
-  return o;
-}
 }  // namespace
 
 void ensure_schema_file(const fs::path& dir) {
@@ -153,11 +146,11 @@ void DatasetWriter::write_meta() noexcept {
   if (meta_path_.empty()) return;
   try {
     const std::string worlds = unum_ >= 1 && unum_ <= 11 ? opt_.slot_worlds[unum_] : std::string();
-    std::string j = "{\"schema\": \"" + dataset_schema().hash_hex() + "\", \"team\": \"" + json_escape(opt_.team) +
-                    "\", \"opponent\": \"" + json_escape(opponent_) + "\", \"match\": " + std::to_string(opt_.match) +
+    std::string j = "{\"schema\": \"" + dataset_schema().hash_hex() + "\", \"team\": " + json_string(opt_.team) +
+                    ", \"opponent\": " + json_string(opponent_) + ", \"match\": " + std::to_string(opt_.match) +
                     ", \"side\": " + std::to_string(side_) + ", \"unum\": " + std::to_string(unum_) +
                     ", \"rows\": " + std::to_string(main_.rows()) + ", \"truth\": " + (opt_.truth ? "true" : "false") +
-                    ", \"slot_worlds\": \"" + json_escape(worlds) + "\"}\n";
+                    ", \"slot_worlds\": " + json_string(worlds) + "}\n";
     write_atomically(meta_path_, j);
   } catch (const std::exception& e) {
     fail(std::string("meta file: ") + e.what());

@@ -4,29 +4,12 @@
 #include <ostream>
 
 #include <fullback/replay/column_codec.h>
+#include <fullback/sdk/json_text.h>
 
 namespace fullback::replay {
 namespace {
 
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '<': out += "\\u003c"; break;  // never "</script>" inside the page's script
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
+std::string page_json(std::string_view s) { return json_string(s, JsonEscape::ForHtmlScript); }
 
 std::string html_escape(std::string_view s) {
   std::string out;
@@ -59,20 +42,20 @@ std::string default_title(const FrameLog& log, const PageOptions& o) {
 
 std::string meta_json(const FrameLog& log, const BeliefSet* beliefs, const PageOptions& o) {
   std::string m = "{\"version\": 1";
-  m += ", \"title\": " + json_string(o.title.empty() ? default_title(log, o) : o.title);
-  m += ", \"source\": " + json_string(o.source_name);
+  m += ", \"title\": " + page_json(o.title.empty() ? default_title(log, o) : o.title);
+  m += ", \"source\": " + page_json(o.source_name);
   m += ", \"frames\": " + std::to_string(log.frames) + ", \"columns\": " + std::to_string(FrameLog::kColumns);
   m += ", \"goal_width\": " + num(log.params.goal_width);
   m += ", \"teams\": [";
   for (std::size_t i = 0; i < log.teams.size(); ++i) {
     const auto& e = log.teams[i];
-    m += (i ? ", [" : "[") + std::to_string(e.frame) + ", " + json_string(e.left) + ", " + json_string(e.right) + ", " +
+    m += (i ? ", [" : "[") + std::to_string(e.frame) + ", " + page_json(e.left) + ", " + page_json(e.right) + ", " +
          std::to_string(e.score_l) + ", " + std::to_string(e.score_r) + "]";
   }
   m += "], \"modes\": [";
   for (std::size_t i = 0; i < log.modes.size(); ++i) {
     const auto& e = log.modes[i];
-    m += (i ? ", [" : "[") + std::to_string(e.frame) + ", " + json_string(e.mode) + ", " + std::to_string(e.time) + "]";
+    m += (i ? ", [" : "[") + std::to_string(e.frame) + ", " + page_json(e.mode) + ", " + std::to_string(e.time) + "]";
   }
   // [player_size, kickable_margin, player_speed_max, stamina_inc_max] by type id.
   m += "], \"types\": {";
@@ -82,21 +65,21 @@ std::string meta_json(const FrameLog& log, const BeliefSet* beliefs, const PageO
          ", " + num(t.player_speed_max) + ", " + num(t.stamina_inc_max) + "]";
     first = false;
   }
-  m += "}, \"stop\": {\"note\": " + json_string(stop_note(log)) + ", \"last_time\": " + std::to_string(log.last_time()) +
+  m += "}, \"stop\": {\"note\": " + page_json(stop_note(log)) + ", \"last_time\": " + std::to_string(log.last_time()) +
        ", \"skipped\": " + std::to_string(log.stats.skipped) + ", \"cut_off\": " + (log.cut_off ? "true" : "false") + "}";
   m += ", \"beliefs\": [";
   if (beliefs) {
     for (std::size_t i = 0; i < beliefs->observers.size(); ++i) {
       const auto& b = beliefs->observers[i];
-      m += (i ? ", {" : "{") + std::string("\"id\": ") + json_string(b.id()) + ", \"slot\": " + std::to_string(b.slot()) +
-           ", \"team\": " + json_string(b.team) + ", \"records\": " + std::to_string(b.records) +
+      m += (i ? ", {" : "{") + std::string("\"id\": ") + page_json(b.id()) + ", \"slot\": " + std::to_string(b.slot()) +
+           ", \"team\": " + page_json(b.team) + ", \"records\": " + std::to_string(b.records) +
            ", \"columns\": " + std::to_string(ObserverBeliefs::kColumns) +
            ", \"head\": " + std::to_string(ObserverBeliefs::kHeadColumns) + "}";
     }
   }
   m += "], \"warnings\": [";
   if (beliefs)
-    for (std::size_t i = 0; i < beliefs->warnings.size(); ++i) m += (i ? ", " : "") + json_string(beliefs->warnings[i]);
+    for (std::size_t i = 0; i < beliefs->warnings.size(); ++i) m += (i ? ", " : "") + page_json(beliefs->warnings[i]);
   m += "]}";
   return m;
 }

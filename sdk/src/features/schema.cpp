@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include <fullback/sdk/features/sorting.h>
+#include <fullback/sdk/json_text.h>
 #include <fullback/sdk/kick_decision.h>
 #include <fullback/sdk/types.h>
 
@@ -148,16 +149,6 @@ constexpr std::array<Spec, kLabelCount> kLabels{{
     {"first_kick_angle", "label", "deg", 0, 1 / 180.0, "direction of the ball's velocity after the first kick"},
     {"first_kick_speed", "label", "m/cycle", 0, 1 / 3.0, "ball speed after the first kick"},
 }};
-
-void append_json_string(std::string& out, std::string_view s) {
-  out += '"';
-  for (char c : s) {
-    if (c == '"' || c == '\\') { out += '\\'; out += c; }
-    else if (static_cast<unsigned char>(c) < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); out += b; }
-    else out += c;
-  }
-  out += '"';
-}
 
 void append_number(std::string& out, double v) {
   char b[32];

@@ -3,18 +3,10 @@
 #include <cstdio>
 #include <ctime>
 
+#include <fullback/sdk/json_text.h>
+
 namespace fullback::sim::server {
 namespace {
-
-std::string json_escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') { out.push_back('\\'); out.push_back(c); }
-    else if (static_cast<unsigned char>(c) < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); out += b; }
-    else out.push_back(c);
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -45,19 +37,19 @@ std::string rename_finished_log(const std::string& path, const ServerParams& sp,
 
 std::string match_result_json(const MatchResult& r) {
   std::string j = "{\n";
-  j += "  \"teams\": {\"left\": \"" + json_escape(r.team_l) + "\", \"right\": \"" + json_escape(r.team_r) + "\"},\n";
+  j += "  \"teams\": {\"left\": " + json_string(r.team_l) + ", \"right\": " + json_string(r.team_r) + "},\n";
   j += "  \"score\": {\"left\": " + std::to_string(r.score_l) + ", \"right\": " + std::to_string(r.score_r) + "},\n";
   j += "  \"cycles\": " + std::to_string(r.time) + ",\n";
   j += "  \"steps\": " + std::to_string(r.steps) + ",\n";
   j += "  \"missed_cycles\": " + std::to_string(r.missed_cycles) + ",\n";
-  j += "  \"end_reason\": \"" + json_escape(r.end_reason) + "\",\n";
+  j += "  \"end_reason\": " + json_string(r.end_reason) + ",\n";
   j += "  \"disconnects\": [";
   for (std::size_t i = 0; i < r.disconnects.size(); ++i) {
     const auto& d = r.disconnects[i];
     j += i ? ", " : "";
     j += "{\"side\": \"" + std::string(1, side_char(d.side)) + "\", \"unum\": " + std::to_string(d.unum) +
-         ", \"time\": " + std::to_string(d.time) + ", \"reason\": \"" + json_escape(d.reason) +
-         "\", \"during_game\": " + (d.during_game ? "true" : "false") + "}";
+         ", \"time\": " + std::to_string(d.time) + ", \"reason\": " + json_string(d.reason) +
+         ", \"during_game\": " + (d.during_game ? "true" : "false") + "}";
   }
   j += "]\n}\n";
   return j;
