@@ -54,6 +54,74 @@ class Reader {
   std::string error_;
 };
 
+/// Collects fields into a table (toml++ keeps a table's keys sorted, so the order of the lists
+/// below is not the file's).
+class Writer {
+ public:
+  template <typename T>
+  void operator()(std::string_view key, const T& value) {
+    if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+      toml::array a;
+      for (const std::string& e : value) a.push_back(e);
+      t_.insert_or_assign(key, std::move(a));
+    } else {
+      t_.insert_or_assign(key, value);
+    }
+  }
+  toml::table& table() { return t_; }
+
+ private:
+  toml::table t_;
+};
+
+// Each record's fields, named once: the writer and the reader walk the same list.
+template <class Config, class Visit>  // Config: RunnerConfig or const RunnerConfig
+void runner_fields(Config& c, Visit&& f) {
+  f("server", c.server);
+  f("server_args", c.server_args);
+  f("left_cmd", c.left_cmd);
+  f("right_cmd", c.right_cmd);
+  f("left_name", c.left_name);
+  f("right_name", c.right_name);
+  f("matches", c.matches);
+  f("base_port", c.base_port);
+  f("half_time_seconds", c.half_time_seconds);
+  f("synch_mode", c.synch_mode);
+  f("alternate_sides", c.alternate_sides);
+  f("timeout_seconds", c.timeout_seconds);
+  f("min_players", c.min_players);
+  f("right_team_delay_seconds", c.right_team_delay_seconds);
+  f("team_exit_grace_seconds", c.team_exit_grace_seconds);
+  f("out_dir", c.out_dir);
+}
+
+template <class Shots, class Visit>
+void shot_fields(Shots& s, Visit&& f) {
+  f("goal_margin", s.goal_margin);
+  f("kick_tolerance", s.kick_tolerance);
+  f("velocity_jump", s.velocity_jump);
+  f("max_flight_cycles", s.max_flight_cycles);
+  f("repeat_window_cycles", s.repeat_window_cycles);
+}
+
+template <class Result, class Visit>
+void result_fields(Result& r, Visit&& f) {
+  f("index", r.index);
+  f("valid", r.valid);
+  f("invalid_reason", r.invalid_reason);
+  f("goals_for", r.goals_for);
+  f("goals_against", r.goals_against);
+  f("shots_for", r.shots_for);
+  f("shots_against", r.shots_against);
+  f("shots_on_target_for", r.shots_on_target_for);
+  f("shots_on_target_against", r.shots_on_target_against);
+  f("under_test_on_right", r.under_test_on_right);
+  f("shots_note", r.shots_note);
+  f("disconnects", r.disconnects);
+  f("cycles", r.cycles);
+  f("wall_seconds", r.wall_seconds);
+}
+
 std::string parse(const std::string& path, toml::table& out) {
   try {
     out = toml::parse_file(path);
@@ -66,104 +134,38 @@ std::string parse(const std::string& path, toml::table& out) {
 }  // namespace
 
 void write_series_spec(std::ostream& out, const RunnerConfig& cfg) {
-  toml::array server_args;
-  for (const std::string& a : cfg.server_args) server_args.push_back(a);
-  toml::table t{
-      {"server", cfg.server},
-      {"server_args", std::move(server_args)},
-      {"left_cmd", cfg.left_cmd},
-      {"right_cmd", cfg.right_cmd},
-      {"left_name", cfg.left_name},
-      {"right_name", cfg.right_name},
-      {"matches", cfg.matches},
-      {"base_port", cfg.base_port},
-      {"half_time_seconds", cfg.half_time_seconds},
-      {"synch_mode", cfg.synch_mode},
-      {"alternate_sides", cfg.alternate_sides},
-      {"timeout_seconds", cfg.timeout_seconds},
-      {"min_players", cfg.min_players},
-      {"right_team_delay_seconds", cfg.right_team_delay_seconds},
-      {"team_exit_grace_seconds", cfg.team_exit_grace_seconds},
-      {"out_dir", cfg.out_dir},
-      {"shots", toml::table{{"goal_margin", cfg.shots.goal_margin},
-                            {"kick_tolerance", cfg.shots.kick_tolerance},
-                            {"velocity_jump", cfg.shots.velocity_jump},
-                            {"max_flight_cycles", cfg.shots.max_flight_cycles},
-                            {"repeat_window_cycles", cfg.shots.repeat_window_cycles}}},
-  };
-  out << "# A match series for fullback-match-task (written by fullback-match's slurm backend)\n" << t << '\n';
+  Writer w;
+  runner_fields(cfg, w);
+  Writer shots;
+  shot_fields(cfg.shots, shots);
+  w.table().insert_or_assign("shots", std::move(shots.table()));
+  out << "# A match series for fullback-match-task (written by fullback-match's slurm backend)\n" << w.table() << '\n';
 }
 
 std::string read_series_spec(const std::string& path, RunnerConfig& out) {
   toml::table t;
   if (std::string e = parse(path, t); !e.empty()) return e;
   Reader r(path, t);
-  r.get("server", out.server);
-  r.get("server_args", out.server_args);
-  r.get("left_cmd", out.left_cmd);
-  r.get("right_cmd", out.right_cmd);
-  r.get("left_name", out.left_name);
-  r.get("right_name", out.right_name);
-  r.get("matches", out.matches);
-  r.get("base_port", out.base_port);
-  r.get("half_time_seconds", out.half_time_seconds);
-  r.get("synch_mode", out.synch_mode);
-  r.get("alternate_sides", out.alternate_sides);
-  r.get("timeout_seconds", out.timeout_seconds);
-  r.get("min_players", out.min_players);
-  r.get("right_team_delay_seconds", out.right_team_delay_seconds);
-  r.get("team_exit_grace_seconds", out.team_exit_grace_seconds);
-  r.get("out_dir", out.out_dir);
+  runner_fields(out, [&r](std::string_view key, auto& dst) { r.get(key, dst); });
   if (!r.error().empty()) return r.error();
   const toml::table* shots = t["shots"].as_table();
   if (!shots) return path + ": missing table [shots]";
   Reader s(path, *shots);
-  s.get("goal_margin", out.shots.goal_margin);
-  s.get("kick_tolerance", out.shots.kick_tolerance);
-  s.get("velocity_jump", out.shots.velocity_jump);
-  s.get("max_flight_cycles", out.shots.max_flight_cycles);
-  s.get("repeat_window_cycles", out.shots.repeat_window_cycles);
+  shot_fields(out.shots, [&s](std::string_view key, auto& dst) { s.get(key, dst); });
   return s.error();
 }
 
 void write_match_result(std::ostream& out, const MatchResult& r) {
-  toml::table t{
-      {"index", r.index},
-      {"valid", r.valid},
-      {"invalid_reason", r.invalid_reason},
-      {"goals_for", r.goals_for},
-      {"goals_against", r.goals_against},
-      {"shots_for", r.shots_for},
-      {"shots_against", r.shots_against},
-      {"shots_on_target_for", r.shots_on_target_for},
-      {"shots_on_target_against", r.shots_on_target_against},
-      {"under_test_on_right", r.under_test_on_right},
-      {"shots_note", r.shots_note},
-      {"disconnects", r.disconnects},
-      {"cycles", r.cycles},
-      {"wall_seconds", r.wall_seconds},
-  };
-  out << t << '\n';
+  Writer w;
+  result_fields(r, w);
+  out << w.table() << '\n';
 }
 
 std::string read_match_result(const std::string& path, MatchResult& out) {
   toml::table t;
   if (std::string e = parse(path, t); !e.empty()) return e;
   Reader r(path, t);
-  r.get("index", out.index);
-  r.get("valid", out.valid);
-  r.get("invalid_reason", out.invalid_reason);
-  r.get("goals_for", out.goals_for);
-  r.get("goals_against", out.goals_against);
-  r.get("shots_for", out.shots_for);
-  r.get("shots_against", out.shots_against);
-  r.get("shots_on_target_for", out.shots_on_target_for);
-  r.get("shots_on_target_against", out.shots_on_target_against);
-  r.get("under_test_on_right", out.under_test_on_right);
-  r.get("shots_note", out.shots_note);
-  r.get("disconnects", out.disconnects);
-  r.get("cycles", out.cycles);
-  r.get("wall_seconds", out.wall_seconds);
+  result_fields(out, [&r](std::string_view key, auto& dst) { r.get(key, dst); });
   return r.error();
 }
 
