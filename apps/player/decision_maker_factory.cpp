@@ -1,8 +1,8 @@
 #include "decision_maker_factory.h"
 
+#include <filesystem>
 #include <iostream>
 
-#include <fullback/agent/builtin_behaviour.h>
 #include <fullback/dataset/dataset_writer.h>
 #include <fullback/plugin_host/team_decision_maker.h>
 
@@ -40,24 +40,34 @@ std::unique_ptr<dataset::DatasetWriter> make_dataset_writer(const agent::PlayerO
 
 }  // namespace
 
+std::string default_team_file() {
+  for (const char* candidate : {FULLBACK_SOURCE_TEAM_FILE, FULLBACK_INSTALLED_TEAM_FILE}) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(candidate, ec)) return candidate;
+  }
+  return {};
+}
+
 std::unique_ptr<agent::DecisionMaker> make_decision_maker(const agent::PlayerOptions& options, std::string& error) {
-  if (!options.team_config.empty()) {
-    // The role is chosen at the first cycle from the number the server assigned; every role's
-    // plugins are loaded and checked here, before connecting.
-    try {
-      auto dm = std::make_unique<host::TeamDecisionMaker>(options.team_config, &std::cerr);
-      if (auto writer = make_dataset_writer(options, dm->config())) dm->set_kick_observer(std::move(writer));
-      return dm;
-    } catch (const std::exception& e) {
-      error = e.what();
+  std::string file = options.team_config;
+  if (file.empty()) {
+    file = default_team_file();
+    if (file.empty()) {
+      error = std::string("no --team-config given and no default team file (looked for ") + FULLBACK_SOURCE_TEAM_FILE +
+              " and " + FULLBACK_INSTALLED_TEAM_FILE + ")";
       return nullptr;
     }
   }
-  if (!options.dataset_dir.empty()) {
-    error = "--dataset-dir needs --team-config (the dataset records a kick plugin's decisions)";
+  // The role is chosen at the first cycle from the number the server assigned; every role's
+  // plugins are loaded and checked here, before connecting.
+  try {
+    auto dm = std::make_unique<host::TeamDecisionMaker>(file, &std::cerr);
+    if (auto writer = make_dataset_writer(options, dm->config())) dm->set_kick_observer(std::move(writer));
+    return dm;
+  } catch (const std::exception& e) {
+    error = e.what();
     return nullptr;
   }
-  return std::make_unique<agent::BuiltinBehaviour>();
 }
 
 }  // namespace fullback::player

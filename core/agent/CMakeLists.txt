@@ -1,13 +1,11 @@
-# fullback_agent: the player runtime: timing, command bookkeeping, options, logging, the built-in
-# behaviour, the UDP client and the player and coach session loops over the protocol decoder /
-# encoder and the world models.
+# fullback_agent: the player runtime: timing, command bookkeeping, options, logging, the UDP
+# client and the player and coach session loops over the protocol decoder / encoder and the
+# world models. What decides is a DecisionMaker given to the session (the plugin host's).
 add_library(fullback_agent STATIC
-  src/builtin_behaviour.cpp
   src/coach_session.cpp
   src/command_legalizer.cpp
   src/command_tracker.cpp
   src/decision_timing.cpp
-  src/home_formation.cpp
   src/latency_histogram.cpp
   src/log.cpp
   src/player_options.cpp

@@ -1,5 +1,4 @@
 add_executable(agent_test
-  builtin_behaviour_test.cpp
   command_legalizer_test.cpp
   command_tracker_test.cpp
   debug_log_test.cpp

@@ -2,10 +2,11 @@
 // encode, send) allocates nothing. Counted per thread by the counting operator new of
 // fullback_test_counting_new; the decision maker reads the count of the player's own thread at
 // every cycle.
-#include <fullback/agent/builtin_behaviour.h>
 #include <fullback/agent/player_session.h>
 #include <fullback/test/counting_new.h>
 #include <fullback/test/excerpt_session.h>
+
+#include "ball_chaser.h"
 
 #include <string>
 #include <vector>
@@ -17,7 +18,7 @@ namespace {
 using namespace fullback;
 using namespace fullback::agent;
 
-/// The built-in behaviour, recording the player thread's allocation count at each decision.
+/// A ball chaser, recording the player thread's allocation count at each decision.
 class CountingBehaviour final : public DecisionMaker {
  public:
   void decide(const DecisionInput& in, CommandSet& out) override {
@@ -27,7 +28,7 @@ class CountingBehaviour final : public DecisionMaker {
   std::vector<long> counts;
 
  private:
-  BuiltinBehaviour inner_;
+  fullback::test::BallChaser inner_;
 };
 
 }  // namespace

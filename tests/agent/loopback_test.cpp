@@ -1,7 +1,8 @@
 // A tiny fake rcssserver on 127.0.0.1: answers init from a new port (the dedicated port) and
 // replays recorded server lines, then checks what the real PlayerSession sends back.
-#include <fullback/agent/builtin_behaviour.h>
 #include <fullback/agent/player_session.h>
+
+#include "ball_chaser.h"
 
 #include <poll.h>
 
@@ -87,7 +88,7 @@ PlayerOptions options_for(const FakeServer& s) {
 }
 
 struct PlayerRun {
-  BuiltinBehaviour dm;
+  fullback::test::BallChaser dm;
   std::unique_ptr<PlayerSession> session;
   std::future<int> exit_code;
   explicit PlayerRun(const PlayerOptions& o) : session(std::make_unique<PlayerSession>(o, dm)) {

@@ -82,7 +82,7 @@ TEST(DatasetMatch, OneRowPerKickDecisionWithTheChainsLabels) {
   const fs::path dir = work / "ds";
   const fs::path team = team_file_writing_to(work / "config", dir);
   ::setenv("FULLBACK_CHAIN_TRACE", "1", 1);
-  MatchSpec spec{{"Data", team}, {"Builtin", {}}, 10, {"server::fullstate_l=true"}, work / "match"};
+  MatchSpec spec{{"Data", team}, {"Bare", {}}, 10, {"server::fullstate_l=true"}, work / "match"};
   const MatchRun run = play_match({FULLBACK_SIM, FULLBACK_TEAM, FULLBACK_PLAYER, FULLBACK_PLUGIN_DIR}, spec);
   ::unsetenv("FULLBACK_CHAIN_TRACE");
   ASSERT_TRUE(run.failure.empty()) << run.failure;
@@ -103,7 +103,7 @@ TEST(DatasetMatch, OneRowPerKickDecisionWithTheChainsLabels) {
     EXPECT_EQ(f.torn_bytes, 0) << f.path;
     EXPECT_EQ(f.header_rows, f.rows) << "the players left normally: every row flushed and counted";
     EXPECT_FALSE(f.truth.empty()) << "truth = true";
-    EXPECT_EQ(f.opponent, "Builtin");
+    EXPECT_EQ(f.opponent, "Bare");
   }
 
   const auto traces = read_traces(slurp(run.dir / "team_l.log"));

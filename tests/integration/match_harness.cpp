@@ -144,7 +144,7 @@ int free_port_triple(std::mt19937& rng) {
   throw std::runtime_error("no three free UDP ports found");
 }
 
-/// A team: fullback-team with a team file, or eleven built-in fullback-players.
+/// A team: fullback-team with a team file, or eleven fullback-players without one (the default team).
 class Team {
  public:
   Team(const Programs& prog, const TeamSpec& spec, int port, const fs::path& dir, const std::string& side,

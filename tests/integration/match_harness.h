@@ -21,7 +21,7 @@ struct Programs {
 
 struct TeamSpec {
   std::string name;                 ///< team name on the server (the shipped team files all say "Fullback")
-  std::filesystem::path team_file;  ///< empty: the built-in behaviour (fullback-player without --team-config)
+  std::filesystem::path team_file;  ///< empty: fullback-players without --team-config (the default team)
 };
 
 struct MatchSpec {

@@ -161,20 +161,21 @@ TEST(ShortMatch, DefaultAgainstStarter) {
   expect_clean_match(run, spec);
 }
 
-TEST(ShortMatch, BuiltinAgainstStarter) {
-  MatchSpec spec{{"Builtin", {}}, {"Starter", team_file("starter")}, 10, {}, work_dir()};
+// Eleven fullback-players started without --team-config play the default team file.
+TEST(ShortMatch, NoTeamFileAgainstStarter) {
+  MatchSpec spec{{"Bare", {}}, {"Starter", team_file("starter")}, 10, {}, work_dir()};
   const MatchRun run = play_match(programs(), spec);
   expect_clean_match(run, spec);
 }
 
-/// Every team file shipped in config/teams plays two halves of 50 cycles against the built-in
-/// team, with fullstate sent to it when one of its roles asks for it.
+/// Every team file shipped in config/teams plays two halves of 50 cycles against players started
+/// without a team file, with fullstate sent to it when one of its roles asks for it.
 class TeamProfile : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TeamProfile, PlaysTwoShortHalvesCleanly) {
   const fs::path file = team_file(GetParam());
   ASSERT_TRUE(fs::exists(file)) << file;
-  MatchSpec spec{{"Profile", file}, {"Builtin", {}}, 5, {}, work_dir()};
+  MatchSpec spec{{"Profile", file}, {"Bare", {}}, 5, {}, work_dir()};
   if (wants_fullstate(file)) spec.server_args.push_back("server::fullstate_l=true");
   const MatchRun run = play_match(programs(), spec);
   expect_clean_match(run, spec);

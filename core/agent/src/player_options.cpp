@@ -185,7 +185,8 @@ std::string player_usage(std::string_view program) {
       --version V         protocol version 18 or 19 (default 19)
       --log-level LEVEL   error, warn, info or debug (default warn)
       --log-dir DIR       write a per-player debug log <team>-<unum>.log into DIR
-      --team-config FILE  team configuration for a configured decision maker
+      --team-config FILE  the team file whose plugins decide (default: the default
+                          team, config/teams/default.toml)
       --wm-accuracy-dir DIR  with fullstate on, write the world model's per-cycle error
                           against the fullstate truth to DIR/<team>-<unum>.wm.csv
       --belief-log DIR    write what the world model believes each cycle (ball, players,
@@ -196,8 +197,8 @@ std::string player_usage(std::string_view program) {
       --server-wait SEC   give up when the server is silent this long (default 5)
       --init-attempts N   init datagrams to send before giving up (default 5)
       --init-timeout SEC  wait per init attempt (default 1)
-      --dataset-dir DIR   with --team-config: write a row per kick decision of the kick
-                          plugin into DIR (docs/dataset.md; overrides [dataset] dir)
+      --dataset-dir DIR   write a row per kick decision of the kick plugin into DIR
+                          (docs/dataset.md; overrides the team file's [dataset] dir)
       --dataset-match N   the match number written in every dataset row
       --dataset-truth     also write the features on the fullstate world (.truth.npy)
       --help              this text

@@ -1,6 +1,6 @@
 #pragma once
-// What the player loop asks once per cycle. The built-in behaviour and the plugin host's
-// role-configured behaviour both implement it, so the loop does not know about plugins.
+// What the player loop asks once per cycle. The plugin host's role-configured behaviour
+// implements it (tests use small ones), so the loop does not know about plugins.
 #include <fullback/sdk/commands.h>
 #include <fullback/sdk/world_state.h>
 
