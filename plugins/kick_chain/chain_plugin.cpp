@@ -1,6 +1,7 @@
 // kick plugin "chain" (fullback-kick-chain.so): best-first search over action chains of the
 // ball holder (pass / dribble / hold / shoot, depth >= 2 on a predicted state with advancing
 // opponents), then the chain's first action through the SDK skills. See docs/kick_chain.md.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -59,19 +60,28 @@ class ChainKick final : public KickBehaviour {
 
  private:
   // One line per decision on stderr (FULLBACK_CHAIN_TRACE set): the label, the chosen chain and
-  // the best direct shot's success, for reading a match's kicks next to its .rcg.
+  // the best direct shot's success, for reading a match's kicks next to its .rcg. Built first and
+  // written at once: the eleven players of a team often share one log, and a line written in
+  // pieces would interleave with theirs.
   void trace(const WorldView& w, const KickDecision& d) const {
     const auto& s = planner_.search();
     const auto p = s.path_to(s.best());
     const auto shot = kick_chain::best_shot(planner_.scene(), s.config(), planner_.root(), true);
-    std::fprintf(stderr, "CHAIN t=%d u=%d ball=%.1f,%.1f cat=%d desc=%s tgt=%.1f,%.1f spd=%.2f val=%.1f len=%d shot=%.2f path=",
-                 w.time(), w.self().unum, w.ball().pos.x, w.ball().pos.y, static_cast<int>(d.category),
-                 kick_description_name(d.description).data(), d.target.x, d.target.y, d.first_kick_speed, s.best_value(), p.length, shot.success);
-    for (int i = 0; i < p.length; ++i) {
+    char line[1024];
+    constexpr int kRoom = static_cast<int>(sizeof line) - 1;  // the newline's place
+    int n = std::snprintf(line, kRoom, "CHAIN t=%d u=%d ball=%.1f,%.1f cat=%d desc=%s tgt=%.1f,%.1f spd=%.2f val=%.1f len=%d shot=%.2f path=",
+                          w.time(), w.self().unum, w.ball().pos.x, w.ball().pos.y, static_cast<int>(d.category),
+                          kick_description_name(d.description).data(), d.target.x, d.target.y, d.first_kick_speed,
+                          s.best_value(), p.length, shot.success);
+    for (int i = 0; i < p.length && n >= 0 && n < kRoom; ++i) {
       const auto& a = *p.actions[static_cast<std::size_t>(i)];
-      std::fprintf(stderr, "%s%s(%.2f)", i ? "|" : "", kick_chain::action_kind_name(a.kind), a.success);
+      n += std::snprintf(line + n, static_cast<std::size_t>(kRoom - n), "%s%s(%.2f)", i ? "|" : "",
+                         kick_chain::action_kind_name(a.kind), a.success);
     }
-    std::fputc('\n', stderr);
+    if (n < 0) return;
+    n = std::min(n, kRoom - 1);  // snprintf counts what did not fit
+    line[n++] = '\n';
+    std::fwrite(line, 1, static_cast<std::size_t>(n), stderr);
   }
 
   // The pass or shot kicked last cycle and the kicks its plan still needed then.
