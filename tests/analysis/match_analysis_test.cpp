@@ -105,6 +105,26 @@ TEST(MatchAnalysis, RecordsHowTheGoalWasMade) {
   EXPECT_EQ(a.side[1].shots, 1);
 }
 
+TEST(MatchAnalysis, AGoalStraightFromARestartIsWonByTheRestart) {
+  StagedMatch m;
+  const auto l7 = m.add('l', 7, 36, 0);
+  m.add('r', 1, 50, 5);
+  m.place_ball(36.5, 0);
+  m.playmode("free_kick_l");
+  m.hold();
+  m.kick(l7, 2.5, 0.1);
+  m.playmode("play_on");
+  m.idle(12);
+  m.playmode("goal_l");
+  m.hold();
+  const MatchAnalysis a = analyse_rcg_text(m.rcg.text());
+  ASSERT_TRUE(a.ok) << a.error;
+  ASSERT_EQ(a.goals.size(), 1u);
+  EXPECT_EQ(a.goals[0].won_by, "restart:free_kick_l");
+  EXPECT_EQ(a.goals[0].lost_by, 0) << "nobody lost it: the restart gave it";
+  EXPECT_EQ(a.goals[0].finish, "set_piece");
+}
+
 TEST(MatchAnalysis, LongShotsAndOwnGoalsAreLabelled) {
   StagedMatch m;
   const auto l9 = m.add('l', 9, 20, 0);

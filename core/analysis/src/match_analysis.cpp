@@ -280,21 +280,41 @@ class Analyser final : public match::ShotCounter {
     GoalRecord g;
     g.time = time;
     g.scorer_side = scorer == 0 ? RcgSide::Left : RcgSide::Right;
-    const int conceder = 1 - scorer;
-    // The scorer's last touch (a defender's touch after it, in the same cycle or a deflection
-    // soon after, does not make it an own goal).
-    std::size_t end = history_.size();
-    while (end > 0 && side_index(history_[end - 1].slot) != scorer && time - history_[end - 1].time <= 30) --end;
-    if (end == 0 || side_index(history_[end - 1].slot) != scorer) {
+    const Touch* lost = nullptr;
+    const std::vector<std::size_t> attack = attack_touches(time, scorer, lost);
+    if (attack.empty()) {
       g.won_by = "own_goal";
       g.finish = "own_goal";
       out_.goals.push_back(std::move(g));
       return;
     }
-    // The attack: touches by the scorer's side back to the other side's last touch of its own
-    // (one in the same cycle as ours is a duel, not a loss) or a stop.
+    const Touch& start = history_[attack.front()];
+    const Touch& shot = history_[attack.back()];
+    g.scorer = unum_of(shot.slot);
+    describe_start(g, start, lost, scorer);
+    g.attack_cycles = shot.time - start.time;
+    const Touch* last_pass = nullptr;
+    std::vector<AttackStep> steps = attack_steps(attack, scorer, last_pass, g.passes);
+    describe_defence(g, shot, last_pass ? *last_pass : shot, scorer);
+    g.finish = finish_label(g, steps, frame(scorer, shot.ball.x, shot.ball.y));
+    g.steps = std::move(steps);
+    // The shot counter may already have listed this kick as a shot: mark it.
+    for (ShotRecord& r : out_.side[scorer].shot_list)
+      if (r.time == shot.time && r.unum == g.scorer) r.goal = true;
+    out_.goals.push_back(std::move(g));
+  }
+
+  /// The attack's touches in order, the scorer's last touch last; empty for an own goal. `lost`:
+  /// the other side's touch before the attack, nullptr when the attack began at a stop.
+  std::vector<std::size_t> attack_touches(int time, int scorer, const Touch*& lost) const {
+    // The scorer's last touch (a defender's touch after it, in the same cycle or a deflection
+    // soon after, does not make it an own goal).
+    std::size_t end = history_.size();
+    while (end > 0 && side_index(history_[end - 1].slot) != scorer && time - history_[end - 1].time <= 30) --end;
+    if (end == 0 || side_index(history_[end - 1].slot) != scorer) return {};
+    // Back to the other side's last touch of its own (one in the same cycle as ours is a duel,
+    // not a loss) or a stop.
     std::vector<std::size_t> attack{end - 1};
-    const Touch* lost = nullptr;  // the other side's touch before the attack
     for (std::size_t k = end - 1; k > 0 && !history_[k].first_after_stop;) {
       --k;
       const Touch& t = history_[k];
@@ -305,54 +325,66 @@ class Analyser final : public match::ShotCounter {
       }
     }
     std::reverse(attack.begin(), attack.end());
-    const std::size_t first = attack.front();
-    const Touch& start = history_[first];
-    const Touch& shot = history_[attack.back()];
-    g.scorer = unum_of(shot.slot);
+    return attack;
+  }
+
+  /// How the scorer's side got the ball: a restart, an interception or tackle (and where, from
+  /// whom), or a loose ball.
+  void describe_start(GoalRecord& g, const Touch& start, const Touch* lost, int scorer) const {
+    const bool won_in_play = lost && !start.first_after_stop;
     if (start.mode != "play_on") g.won_by = starts_with(start.mode, "kick_off") ? "kick_off" : "restart:" + start.mode;
-    else if (lost && !start.first_after_stop)
-      g.won_by = lost->speed >= opt_.pass_speed ? "interception" : "tackle";
-    if (lost && !start.first_after_stop) {
+    else if (won_in_play) g.won_by = lost->speed >= opt_.pass_speed ? "interception" : "tackle";
+    else g.won_by = "loose_ball";
+    if (won_in_play) {
       g.lost_by = unum_of(lost->slot);
       g.lost_at = frame(scorer, lost->ball.x, lost->ball.y);
     }
-    else g.won_by = "loose_ball";
     g.won_at = frame(scorer, start.ball.x, start.ball.y);
-    g.attack_cycles = shot.time - start.time;
+  }
 
-    auto deepest = [&](const Touch& t) {  // the conceding side's last outfield player, scorer's frame
-      double x = -kGoalX;
-      for (int i = conceder * 11; i < conceder * 11 + 11; ++i)
-        if (t.present[i] && i != t.goalie[conceder]) x = std::max(x, frame(scorer, t.players[i].x, t.players[i].y).x);
-      return x;
-    };
-    // Steps: runs of one player's touches are dribbles, a change of player a pass.
+  /// The conceding side's last outfield player at touch `t`, in the scorer's frame.
+  double deepest_defender_x(const Touch& t, int scorer) const {
+    const int conceder = 1 - scorer;
+    double x = -kGoalX;
+    for (int i = conceder * 11; i < conceder * 11 + 11; ++i)
+      if (t.present[i] && i != t.goalie[conceder]) x = std::max(x, frame(scorer, t.players[i].x, t.players[i].y).x);
+    return x;
+  }
+
+  /// The attack as steps: runs of one player's touches are dribbles, a change of player a pass,
+  /// the last touch the shot (the last kMaxSteps kept, all passes counted into `passes`).
+  /// `last_pass`: the touch that played the last pass, if any.
+  std::vector<AttackStep> attack_steps(const std::vector<std::size_t>& attack, int scorer, const Touch*& last_pass,
+                                       int& passes) const {
     std::vector<AttackStep> steps;
-    const Touch* last_pass = nullptr;
     for (std::size_t i = 0; i < attack.size();) {
       std::size_t j = i;
       while (j + 1 < attack.size() && history_[attack[j + 1]].slot == history_[attack[i]].slot) ++j;
       const Touch& a = history_[attack[i]];
       const Touch& b = history_[attack[j]];
+      const Point at = frame(scorer, b.ball.x, b.ball.y);
       if (j > i && dist(a.ball, b.ball) >= 1.0)
-        steps.push_back({AttackStep::Kind::Dribble, a.time, unum_of(a.slot), 0, frame(scorer, a.ball.x, a.ball.y),
-                         frame(scorer, b.ball.x, b.ball.y), false});
+        steps.push_back({AttackStep::Kind::Dribble, a.time, unum_of(a.slot), 0, frame(scorer, a.ball.x, a.ball.y), at, false});
       if (j + 1 < attack.size()) {
         const Touch& next = history_[attack[j + 1]];
         const Point receiver = frame(scorer, b.players[next.slot].x, b.players[next.slot].y);
-        steps.push_back({AttackStep::Kind::Pass, b.time, unum_of(b.slot), unum_of(next.slot),
-                         frame(scorer, b.ball.x, b.ball.y), frame(scorer, next.ball.x, next.ball.y),
-                         receiver.x > deepest(b)});
-        ++g.passes;
+        steps.push_back({AttackStep::Kind::Pass, b.time, unum_of(b.slot), unum_of(next.slot), at,
+                         frame(scorer, next.ball.x, next.ball.y), receiver.x > deepest_defender_x(b, scorer)});
+        ++passes;
         last_pass = &b;
       } else {
-        steps.push_back({AttackStep::Kind::Shot, b.time, unum_of(b.slot), 0, frame(scorer, b.ball.x, b.ball.y),
-                         frame(scorer, b.ball.x, b.ball.y), false});
+        steps.push_back({AttackStep::Kind::Shot, b.time, unum_of(b.slot), 0, at, at, false});
       }
       i = j + 1;
     }
     if (steps.size() > static_cast<std::size_t>(kMaxSteps)) steps.erase(steps.begin(), steps.end() - kMaxSteps);
+    return steps;
+  }
 
+  /// The conceding side at the shot: its goalie and how far off the ball-goal line, defenders
+  /// goal-side of the ball, the nearest one, and its last line when the last pass was played.
+  void describe_defence(GoalRecord& g, const Touch& shot, const Touch& line_at, int scorer) const {
+    const int conceder = 1 - scorer;
     const Point ball = frame(scorer, shot.ball.x, shot.ball.y);
     const int gk = shot.goalie[conceder];
     if (gk >= 0) {
@@ -368,26 +400,22 @@ class Analyser final : public match::ShotCounter {
       if (nearest < 0 || d < nearest) nearest = d;
     }
     g.nearest_defender = std::max(0.0, nearest);
-    g.last_line_x = deepest(last_pass ? *last_pass : shot);
+    g.last_line_x = deepest_defender_x(line_at, scorer);
+  }
 
-    // The finish, first rule that fits.
+  /// The finish, by the first rule that fits.
+  static std::string finish_label(const GoalRecord& g, const std::vector<AttackStep>& steps, Point ball) {
     const AttackStep* pass = nullptr;
     for (auto it = steps.rbegin(); it != steps.rend(); ++it)
       if (it->kind == AttackStep::Kind::Pass) { pass = &*it; break; }
     const AttackStep* before_shot = steps.size() >= 2 ? &steps[steps.size() - 2] : nullptr;
-    const double shot_dist = dist(ball, {kGoalX, 0});
-    if (shot_dist > 20) g.finish = "long_shot";
-    else if (pass && pass == before_shot && pass->receiver_behind_line) g.finish = "through_ball";
-    else if (before_shot && before_shot->kind == AttackStep::Kind::Dribble && dist(before_shot->from, before_shot->to) >= 8)
-      g.finish = "dribble";
-    else if (pass && std::abs(pass->from.y) > 20 && std::abs(pass->to.y) < 12) g.finish = "cross";
-    else if (starts_with(g.won_by, "restart:") && g.passes <= 1) g.finish = "set_piece";
-    else g.finish = "combination";
-    g.steps = std::move(steps);
-    // The shot counter may already have listed this kick as a shot: mark it.
-    for (ShotRecord& r : out_.side[scorer].shot_list)
-      if (r.time == shot.time && r.unum == g.scorer) r.goal = true;
-    out_.goals.push_back(std::move(g));
+    if (dist(ball, {kGoalX, 0}) > 20) return "long_shot";
+    if (pass && pass == before_shot && pass->receiver_behind_line) return "through_ball";
+    if (before_shot && before_shot->kind == AttackStep::Kind::Dribble && dist(before_shot->from, before_shot->to) >= 8)
+      return "dribble";
+    if (pass && std::abs(pass->from.y) > 20 && std::abs(pass->to.y) < 12) return "cross";
+    if (starts_with(g.won_by, "restart:") && g.passes <= 1) return "set_piece";
+    return "combination";
   }
 
   struct StaminaAcc {
