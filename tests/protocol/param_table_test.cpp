@@ -43,6 +43,14 @@ TEST(ParamTable, RejectsUnknownNamesAndBadValues) {
   ServerParams p;
   EXPECT_EQ(set_param(p, "no_such_param", "1"), ParamSetResult::UnknownName);
   EXPECT_EQ(set_param(p, "half_time", "1.5"), ParamSetResult::BadValue);
+  // Whole numbers beyond an int (the fuzzer's 2.2e107) are refused, not converted.
+  const int half_time = p.half_time;
+  EXPECT_EQ(set_param(p, "half_time", "2.22222e+107"), ParamSetResult::BadValue);
+  EXPECT_EQ(set_param(p, "half_time", "3000000000"), ParamSetResult::BadValue);
+  EXPECT_EQ(set_param(p, "half_time", "inf"), ParamSetResult::BadValue);
+  EXPECT_EQ(p.half_time, half_time);
+  PlayerType t;
+  EXPECT_EQ(set_param(t, "id", "1e20"), ParamSetResult::BadValue);
   EXPECT_EQ(set_param(p, "ball_decay", "fast"), ParamSetResult::BadValue);
   EXPECT_EQ(set_param(p, "synch_mode", "2"), ParamSetResult::BadValue);
   EXPECT_DOUBLE_EQ(p.ball_decay, 0.94);

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace fullback::param_wire {
 namespace {
@@ -37,6 +38,12 @@ bool parse_bool(std::string_view s, bool& out) {
   return false;
 }
 
+// A whole number that fits an int ("3" or "3.0"); anything larger would be undefined to convert.
+bool parse_whole_int(std::string_view s, double& out) {
+  return parse_double(s, out) && out == std::floor(out) && out >= std::numeric_limits<int>::min() &&
+         out <= std::numeric_limits<int>::max();
+}
+
 std::string_view unquote(std::string_view s) {
   if (s.size() >= 2 && s.front() == '"' && s.back() == '"') return s.substr(1, s.size() - 2);
   return s;
@@ -53,7 +60,7 @@ ParamSetResult set_member(const ParamEntry<Struct>& entry, Struct& p, std::strin
           p.*member = v;
         } else if constexpr (std::is_same_v<T, int>) {
           double v;  // the server prints ints as ints, but accept "3.0" from hand-written options
-          if (!parse_double(value, v) || v != std::floor(v)) return ParamSetResult::BadValue;
+          if (!parse_whole_int(value, v)) return ParamSetResult::BadValue;
           p.*member = static_cast<int>(v);
         } else if constexpr (std::is_same_v<T, bool>) {
           bool v;
@@ -94,7 +101,7 @@ ParamSetResult set_param(PlayerParams& p, std::string_view name, std::string_vie
 ParamSetResult set_param(PlayerType& t, std::string_view name, std::string_view value) {
   if (name == "id") {
     double v;
-    if (!parse_double(value, v) || v != std::floor(v) || v < 0) return ParamSetResult::BadValue;
+    if (!parse_whole_int(value, v) || v < 0) return ParamSetResult::BadValue;
     t.id = static_cast<int>(v);
     return ParamSetResult::Ok;
   }
