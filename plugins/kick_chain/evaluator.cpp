@@ -10,13 +10,25 @@ namespace fullback::kick_chain {
 
 double evaluate(const Scene& sc, const ChainConfig& cfg, const PredictState& s, const ChainPath& path) {
   const EvalWeights& w = cfg.eval;
-  double risk = 0.0;
-  for (int i = 0; i < path.length; ++i) risk += 1.0 - path.actions[static_cast<std::size_t>(i)]->success;
+  // Each action's failure priced by where the ball would be lost (half way along it): a ball
+  // lost near our goal is a chance for them, one lost upfield is not.
+  // A shot's own failure is priced by its success, not here.
   const ChainAction* last = path.last();
-  if (last && last->kind == ActionKind::Shoot) {
-    // The shot's own failure is priced by its success; earlier actions' by the risk weight.
-    return w.shoot * last->success - w.risk * (risk - (1.0 - last->success)) - w.time * s.time;
+  const bool shoots = last && last->kind == ActionKind::Shoot;
+  double risk = 0.0;
+  Vec2 from = sc.root_ball;
+  const Vec2 our_goal{-52.5, 0.0};
+  for (int i = 0; i < path.length - (shoots ? 1 : 0); ++i) {
+    const ChainAction& a = *path.actions[static_cast<std::size_t>(i)];
+    double weight = 1.0;
+    if (w.risk_near_goal > 0.0) {
+      const double d = fast_dist((from + a.target) * 0.5, our_goal);
+      weight += w.risk_near_goal * std::max(0.0, 1.0 - d / w.risk_near_goal_dist);
+    }
+    risk += (1.0 - a.success) * weight;
+    from = a.target;
   }
+  if (shoots) return w.shoot * last->success - w.risk * risk - w.time * s.time;
   const Vec2 ball = s.ball;
   if (ball.x <= -52.5 + 1.0 && std::fabs(ball.y) < sc.goal_half_width + 1.0) return w.own_goal;
   if (std::fabs(ball.x) > 52.5 || std::fabs(ball.y) > 34.0) return w.out_of_pitch;

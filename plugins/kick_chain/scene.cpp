@@ -67,7 +67,8 @@ bool build_scene(const WorldView& w, const ChainConfig& cfg, Scene& sc, PredictS
   for (const PlayerInfo& p : w.teammates()) {
     if (sc.mate_count >= kMaxMates) break;
     if (p.pos_count >= kNeverSeen || p.unum <= 0) continue;
-    add_mate(p.unum, type_index(gp, p.type_id), p.pos, p.pos_count <= cfg.mate_max_pos_count);
+    const bool passable = p.pos_count <= cfg.mate_max_pos_count && (cfg.pass_to_goalie || !p.goalie);
+    add_mate(p.unum, type_index(gp, p.type_id), p.pos, passable);
   }
   const auto add_opp = [&](const PlayerInfo& p) {
     if (sc.opp_count >= kMaxOpps || p.pos_count >= kNeverSeen) return;
@@ -75,7 +76,7 @@ bool build_scene(const WorldView& w, const ChainConfig& cfg, Scene& sc, PredictS
     const int t = type_index(gp, p.type_id);
     sc.opp_type[i] = t;
     sc.opp_goalie[i] = p.goalie;
-    sc.opp_stale_bonus[i] = std::min(p.pos_count, 5) * cfg.opponent_reach_per_count;
+    sc.opp_stale_bonus[i] = std::min(p.pos_count, cfg.opponent_stale_cap) * cfg.opponent_reach_per_count;
     root.opps[i] = p.pos;
     used[static_cast<std::size_t>(t)] = true;
   };
@@ -85,6 +86,7 @@ bool build_scene(const WorldView& w, const ChainConfig& cfg, Scene& sc, PredictS
     if (used[static_cast<std::size_t>(t)]) fill_type(gp, t, sc);
 
   const PlayerType& self_type = gp.type(ws.self.type_id);
+  sc.root_ball = ws.ball.pos;
   sc.root_ball_vel = ws.ball.vel_count < kNeverSeen ? ws.ball.vel : Vec2{};
   const Vec2 rel = skills::to_body_frame(ws.ball.pos, ws.self.pos, ws.self.body);
   sc.root_max_accel = skills::max_kick_accel(sp, skills::kick_power_rate(sp, self_type, rel));

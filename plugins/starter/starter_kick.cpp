@@ -24,6 +24,7 @@ class StarterKick final : public KickBehaviour {
       ParamSpec{"restart_min_free", "double", "3.0", "our restart: pass only to a teammate whose nearest opponent is farther than this (m), else a long ball"},
       ParamSpec{"restart_end_speed", "double", "1.0", "our restart: ball speed left when the pass reaches him (m/cycle)"},
       ParamSpec{"open_clear", "bool", "false", "our restart's long ball goes in the open direction (-50..50 deg) the opponents are farthest from, not straight ahead"},
+      ParamSpec{"play_on_open_clear", "bool", "false", "so does a pressed holder's clearance in play on (else towards their corner of the penalty area)"},
       ParamSpec{"goalie_catch", "bool", "false", "goalie: catch a kickable ball in play on inside the penalty area when an opponent is nearer to it than any teammate (not a back pass)"},
       ParamSpec{"goalie_catch_probability", "double", "0.8", "... when at least this likely"},
   };
@@ -37,6 +38,7 @@ class StarterKick final : public KickBehaviour {
         restart_min_free_(p.get<double>("restart_min_free", {.min = 0, .max = 50, .fallback = 3.0})),
         restart_end_speed_(p.get<double>("restart_end_speed", {.min = 0, .max = 3.0, .fallback = 1.0})),
         open_clear_(p.get<bool>("open_clear", {.fallback = false})),
+        play_on_open_clear_(p.get<bool>("play_on_open_clear", {.fallback = false})),
         catch_(p.get<bool>("goalie_catch", {.fallback = false})),
         catch_prob_(p.get<double>("goalie_catch_probability", {.min = 0, .max = 1, .fallback = 0.8})) {}
 
@@ -64,7 +66,8 @@ class StarterKick final : public KickBehaviour {
         d = make(KickDescription::DirectPass, mate->unum, mate->pos, pass_speed_, ball);
         return d;
       }
-      return make(KickDescription::Clear, 0, {52.5, ball.y > 0 ? 20.0 : -20.0}, 3.0, ball);
+      const Vec2 corner{52.5, ball.y > 0 ? 20.0 : -20.0};
+      return make(KickDescription::Clear, 0, play_on_open_clear_ ? open_lane_target(w, ball) : corner, 3.0, ball);
     }
     return make(KickDescription::Dribble, 0, ball + Vec2{5.0, 0.0}, dribble_speed_, ball);
   }
@@ -116,24 +119,28 @@ class StarterKick final : public KickBehaviour {
     return best;
   }
 
-  /// Where our restart's long ball goes: `fixed`, or with open_clear the direction (-50..50 degrees from
-  /// +x, 10 apart) whose lane the opponents are farthest from over its first 30 m, an opponent
-  /// beside the lane at distance t along it being allowed t/3 m (it closes in while the ball
-  /// travels); the goalie's straight long balls from the hands went to their forwards 10 m out.
-  /// (In play on, clearing wide handed helios-base the ball on our wings: straight there.)
+  /// Where our restart's long ball goes: `fixed`, or with open_clear the open lane's target;
+  /// the goalie's straight long balls from the hands went to their forwards 10 m out.
+  /// (In play on, a field player clearing wide handed helios-base the ball on our wings.)
   Vec2 clear_target(const WorldView& w, Vec2 ball, Vec2 fixed) const {
-    if (!open_clear_) return fixed;
-    double best_margin = -1e9, best_dir = (fixed - ball).dir_deg();
+    return open_clear_ ? open_lane_target(w, ball) : fixed;
+  }
+  /// 40 m along the direction (-50..50 degrees from +x, 10 apart) whose lane the opponents are
+  /// farthest from over its first 30 m, an opponent beside the lane at distance t along it
+  /// being allowed t/3 m (it closes in while the ball travels).
+  static Vec2 open_lane_target(const WorldView& w, Vec2 ball) {
+    double best_margin = -1e9, best_dir = 0.0;
     for (int k = -5; k <= 5; ++k) {
       const double dir = 10.0 * k;
       const Vec2 u = Vec2::polar(1.0, dir);
       double margin = 30.0;
-      for (const PlayerInfo& o : w.opponents()) {
+      const auto narrow = [&](const PlayerInfo& o) {
         const Vec2 d = o.pos - ball;
         const double t = d.dot(u);
-        if (t < -1.0 || t > 30.0) continue;
-        margin = std::min(margin, std::abs(d.cross(u)) - std::max(t, 0.0) / 3.0);
-      }
+        if (t >= -1.0 && t <= 30.0) margin = std::min(margin, std::abs(d.cross(u)) - std::max(t, 0.0) / 3.0);
+      };
+      for (const PlayerInfo& o : w.opponents()) narrow(o);
+      for (const PlayerInfo& o : w.unknown_players()) narrow(o);  // a side not seen: maybe theirs
       margin -= 0.02 * std::abs(dir);  // equal lanes: the straighter one
       if (margin > best_margin) best_margin = margin, best_dir = dir;
     }
@@ -153,7 +160,7 @@ class StarterKick final : public KickBehaviour {
 
   double shoot_dist_, shoot_speed_, pressure_dist_, pass_speed_, dribble_speed_;
   double restart_min_free_, restart_end_speed_;
-  bool open_clear_;
+  bool open_clear_, play_on_open_clear_;
   bool catch_;
   double catch_prob_;
 };

@@ -75,6 +75,30 @@ TEST(ChainScenario, BlockedLanesAndCloseOpponentsHoldOrKickSafely) {
   EXPECT_TRUE(d.commands.has_body());
 }
 
+// Our goalie may not catch a teammate's pass, and his clearance under pressure was the first
+// touch of helios-base's goals: by default he is nobody's receiver, even as the only free man.
+TEST(ChainScenario, OurGoalieIsNoReceiverUnlessPassesToHimAreAllowed) {
+  const auto s = with_ball(3, {-38, 12})
+                     .goalie_teammate(1, {-50, 0})
+                     .teammate(6, {-25, 14})
+                     .opponent(9, {-25.8, 14.4})  // on the only other receiver
+                     .opponent(10, {-36.8, 13.0})  // pressing the holder
+                     .opponent(11, {-36.9, 10.9});
+  const auto receiver_usable = [&](std::string_view toml) {
+    kick_chain::ChainPlanner planner(chain_test::config(toml));
+    EXPECT_TRUE(planner.plan(s.view()));
+    const auto& sc = planner.scene();
+    for (int i = 0; i < sc.mate_count; ++i)
+      if (sc.mate_unum[static_cast<std::size_t>(i)] == 1) return static_cast<int>(sc.mate_usable[static_cast<std::size_t>(i)]);
+    return -1;
+  };
+  EXPECT_EQ(receiver_usable(""), 0);
+  EXPECT_EQ(receiver_usable("pass_to_goalie = true"), 1);
+  const auto d = testkit::run_decision(plugin(), chain_test::params(), s);
+  ASSERT_TRUE(d.kick);
+  EXPECT_NE(d.kick->target_unum, 1) << d.kick->label() << " / " << chain_of(s);
+}
+
 TEST(ChainScenario, BlockedShotButFreeTeammateInFrontOfGoalPassesThenShoots) {
   // Self at the edge of the box, defenders in the shot cone; #10 alone in front of goal.
   const auto s = with_ball(9, {34, -12})

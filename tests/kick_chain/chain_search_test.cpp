@@ -121,6 +121,33 @@ TEST(ChainSearch, EvaluatorIsAPureFunctionWithTerminalValues) {
   EXPECT_GT(evaluate(sc, cfg, st, ps), evaluate(sc, cfg, st, pr));
 }
 
+// eval_risk_near_goal: the same failure probability costs (1 + gain * closeness) times more
+// where a lost ball is a chance for them, and nothing more upfield or when the gain is 0.
+TEST(ChainSearch, RiskNearOurGoalCostsMoreThanTheSameRiskUpfield) {
+  const auto risk_cost = [](Vec2 ball, std::string_view toml) {
+    ChainPlanner planner(chain_test::config(toml));
+    EXPECT_TRUE(planner.plan(Scenario{}.self(4, ball, 0.0).ball(ball + Vec2{0.6, 0}).opponent(9, {0, 30}).view()));
+    const ChainConfig cfg = chain_test::config(toml);
+    ChainAction safe, risky;
+    safe.target = risky.target = ball + Vec2{0.6, 4.0};
+    safe.success = 1.0;
+    risky.success = 0.5;
+    ChainPath ps, pr;
+    ps.actions[0] = &safe;
+    pr.actions[0] = &risky;
+    ps.length = pr.length = 1;
+    const PredictState& st = planner.root();
+    return evaluate(planner.scene(), cfg, st, ps) - evaluate(planner.scene(), cfg, st, pr);
+  };
+  const std::string gain = "eval_risk = 40.0\neval_risk_near_goal = 3.0\neval_risk_near_goal_dist = 35.0";
+  const double plain = 40.0 * 0.5;
+  EXPECT_NEAR(risk_cost({-45, 0}, "eval_risk = 40.0"), plain, 1e-9);
+  EXPECT_NEAR(risk_cost({10, 0}, gain), plain, 1e-9) << "63 m from our goal: beyond the distance";
+  // The ball at (-44.4, 0), lost half way to (-44.4, 4): at (-44.4, 2), 8.3 m from our goal.
+  const double closeness = 1.0 - std::hypot(-44.4 + 52.5, 2.0) / 35.0;
+  EXPECT_NEAR(risk_cost({-45, 0}, gain), plain * (1.0 + 3.0 * closeness), 1e-6);
+}
+
 TEST(ChainSearch, RandomScenesNeverExceedTheBudgetAndAlwaysDecide) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> ux(-45, 45), uy(-30, 30);

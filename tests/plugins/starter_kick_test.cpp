@@ -165,7 +165,7 @@ namespace {
 
 // The goalie's free kick from the hands with their forwards straight ahead and no teammate clear:
 // the straight long ball goes to them; with open_clear it goes into the open lane wide of them.
-// A pressed clearance in play on stays straight.
+// A pressed clearance in play on stays straight unless play_on_open_clear says otherwise.
 TEST(StarterKick, OpenClearAvoidsTheForwardsInFront) {
   const auto s = Scenario{}.self(1, {-48, 0}, 0.0).goalie().ball({-47.4, 0}).play_mode(PlayMode::FreeKick_l)
                      .opponent(9, {-38, 0}).opponent(10, {-37, 4}).opponent(11, {-37, -4}).opponent(8, {-30, 8});
@@ -186,6 +186,13 @@ TEST(StarterKick, OpenClearAvoidsTheForwardsInFront) {
   const auto pressed = testkit::run_decision(plugin(), p, play_on);
   ASSERT_TRUE(pressed.kick);
   EXPECT_LT(std::abs(pressed.kick->first_kick_dir), 15.0);
+  // play_on_open_clear: the pressed clearance takes the open lane too.
+  const auto p2 = testkit::params_for(plugin(), "pressure_dist = 20\nplay_on_open_clear = true");
+  const auto pressed_open = testkit::run_decision(plugin(), p2, play_on);
+  ASSERT_TRUE(pressed_open.kick);
+  ASSERT_EQ(pressed_open.kick->category, Cat::Clear);
+  EXPECT_LE(pressed_open.kick->first_kick_dir, -30.0 + 1e-9);
+  EXPECT_GE(pressed_open.kick->first_kick_dir, -50.0 - 1e-9);
 }
 
 }  // namespace

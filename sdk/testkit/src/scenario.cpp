@@ -67,6 +67,10 @@ Scenario& Scenario::teammate(int unum, Vec2 pos, Vec2 vel, int pos_count) {
   add_player(Relation::Teammate, unum, pos, vel, pos_count);
   return *this;
 }
+Scenario& Scenario::goalie_teammate(int unum, Vec2 pos, int pos_count) {
+  add_player(Relation::Teammate, unum, pos, {}, pos_count).goalie = true;
+  return *this;
+}
 Scenario& Scenario::opponent(int unum, Vec2 pos, bool is_goalie, Vec2 vel, int pos_count) {
   add_player(Relation::Opponent, unum, pos, vel, pos_count).goalie = is_goalie;
   return *this;

@@ -75,10 +75,12 @@ struct Samples {
   NUM(last_resort_pass_min_x, double, -15.0, -60.0, 60.0, "... only from this ball x on (nearer our goal the clearance is safer)") \
   FLAG(look_at_pass_target, true, "while a pass takes more kicks, turn the neck to its target (the view slot keeps it: tactical kick_neck)") \
   NUM(opponent_dist_bonus, double, 0.5, 0.0, 5.0, "opponents reach this much beyond their kickable area, m") \
-  NUM(opponent_reach_per_count, double, 0.2, 0.0, 2.0, "+ m of reach per cycle an opponent was not seen (<= 5)") \
+  NUM(opponent_reach_per_count, double, 0.2, 0.0, 2.0, "+ m of reach per cycle an opponent was not seen") \
   NUM(opponent_turn_steps, int, 1, 0, 5, "cycles an opponent loses before dashing") \
   NUM(receiver_turn_steps, int, 1, 0, 5, "cycles a receiver loses before dashing") \
+  NUM(opponent_stale_cap, int, 5, 0, 50, "... counting at most this many cycles") \
   NUM(mate_max_pos_count, int, 5, 0, 1000, "teammates seen longer ago are not passed to") \
+  FLAG(pass_to_goalie, false, "passes to our goalie are generated (he may not catch a teammate's pass; under pressure his clearance is the first touch of their attack)") \
   NUM(risk_steepness, double, 0.8, 0.01, 10.0, "success = 1 - exp(-steepness * step margin)") \
   NUM(min_success, double, 0.45, 0.0, 1.0, "actions with a lower success are not generated") \
   NUM(opponent_chase, double, 1.0, 0.0, 1.5, "share of full speed the chasing opponents close in on the ball") \
@@ -94,6 +96,8 @@ struct Samples {
   NUM(shoot_possible_dist, double, 22.0, 0.0, 60.0, "evaluator: shots looked for within this distance, m") \
   NUM(shoot, double, 300.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: a shoot is worth this times its success") \
   NUM(risk, double, 40.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per unit failure probability of each action") \
+  NUM(risk_near_goal, double, 0.0, 0.0, 100.0, "evaluator: the risk penalty grows by this factor for a ball lost at our goal, linearly to nothing at eval_risk_near_goal_dist") \
+  NUM(risk_near_goal_dist, double, 35.0, 1.0, 120.0, "evaluator: ... distance from our goal, m") \
   NUM(pressure, double, 8.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per opponent near the ball (scaled)") \
   NUM(pressure_radius, double, 4.0, 0.1, 20.0, "evaluator: pressure radius, m") \
   NUM(time, double, 0.2, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per cycle of the chain") \

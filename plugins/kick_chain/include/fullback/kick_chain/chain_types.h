@@ -68,6 +68,7 @@ struct Scene {
   double ball_speed_max = 3.0;
   double goal_half_width = 7.01;
   // The real kick at the root: what one kick can give in a direction.
+  Vec2 root_ball;              ///< where the first action starts
   Vec2 root_ball_vel;
   double root_max_accel = 0;   ///< largest acceleration of one kick from the real ball position
   /// The holder takes our restart (or continues its kicks): kicking the ball again after a dash

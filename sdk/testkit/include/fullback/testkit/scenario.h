@@ -36,6 +36,8 @@ class FULLBACK_SDK_API Scenario {
   Scenario& stamina(double s);
   Scenario& ball(Vec2 pos, Vec2 vel = {}, int pos_count = 0);
   Scenario& teammate(int unum, Vec2 pos, Vec2 vel = {}, int pos_count = 0);
+  /// Our goalie, seen as a teammate (self's goalie flag is goalie()).
+  Scenario& goalie_teammate(int unum, Vec2 pos, int pos_count = 0);
   Scenario& opponent(int unum, Vec2 pos, bool is_goalie = false, Vec2 vel = {}, int pos_count = 0);
   /// A player seen without team or number.
   Scenario& unknown_player(Vec2 pos, int pos_count = 0);
