@@ -35,3 +35,10 @@ set_tests_properties(slurm_series PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TI
 if(FULLBACK_SANITIZE)
   set_tests_properties(slurm_series PROPERTIES DISABLED TRUE)
 endif()
+
+# A server that is not there is named before any match is planned (not N invalid matches).
+add_test(NAME match_cli_missing_server
+         COMMAND fullback-match --left true --right true --server no-such-server -n 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
+set_tests_properties(match_cli_missing_server PROPERTIES
+                     PASS_REGULAR_EXPRESSION "fullback-match: server 'no-such-server' not found"
+                     FAIL_REGULAR_EXPRESSION "invalid")

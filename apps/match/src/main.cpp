@@ -64,6 +64,30 @@ void progress_bar(const std::vector<fullback::match::MatchResult>& done, int tot
   std::fflush(stderr);
 }
 
+/// "fullback-sim" (the default) is the one beside this program when there is one; any other name
+/// must be a file or on PATH, so a missing server is named here rather than as N invalid matches.
+bool resolve_server(std::string& server) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (server == "fullback-sim") {
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec && fs::exists(self.parent_path() / "fullback-sim")) {
+      server = (self.parent_path() / "fullback-sim").string();
+      return true;
+    }
+  }
+  if (server.find('/') != std::string::npos) return fs::exists(server, ec);
+  const char* path = std::getenv("PATH");
+  std::string_view dirs = path ? path : "";
+  while (!dirs.empty()) {
+    const auto colon = dirs.find(':');
+    const std::string_view dir = dirs.substr(0, colon);
+    if (!dir.empty() && fs::exists(fs::path(dir) / server, ec)) return true;
+    dirs = colon == std::string_view::npos ? std::string_view{} : dirs.substr(colon + 1);
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -135,6 +159,11 @@ int main(int argc, char** argv) {
   }
   if (cfg.left_cmd.empty() || cfg.right_cmd.empty()) {
     std::fprintf(stderr, "fullback-match: --left and --right are required (see --help)\n");
+    return 2;
+  }
+  // (Slurm nodes may see other files: there the task reports a missing server.)
+  if (!resolve_server(cfg.server) && cfg.backend.kind == fullback::match::BackendKind::Local) {
+    std::fprintf(stderr, "fullback-match: server '%s' not found (give --server PATH)\n", cfg.server.c_str());
     return 2;
   }
   std::filesystem::create_directories(cfg.out_dir);
