@@ -59,8 +59,8 @@ class ChainKick final : public KickBehaviour {
   }
 
  private:
-  // One line per decision on stderr (FULLBACK_CHAIN_TRACE set): the label, the chosen chain and
-  // the best direct shot's success, for reading a match's kicks next to its .rcg. Built first and
+  // One line per decision on stderr (FULLBACK_CHAIN_TRACE set): the label, the chosen chain, the
+  // best direct shot's success and the opponents as the scene has them (x, y, cycles since seen), for reading a match's kicks next to its .rcg. Built first and
   // written at once: the eleven players of a team often share one log, and a line written in
   // pieces would interleave with theirs.
   void trace(const WorldView& w, const KickDecision& d) const {
@@ -78,6 +78,13 @@ class ChainKick final : public KickBehaviour {
       n += std::snprintf(line + n, static_cast<std::size_t>(kRoom - n), "%s%s(%.2f)", i ? "|" : "",
                          kick_chain::action_kind_name(a.kind), a.success);
     }
+    // What the holder believed of the opponents: position and cycles since seen.
+    const auto& sc = planner_.scene();
+    const auto& root = planner_.root();
+    for (int i = 0; i < sc.opp_count && n >= 0 && n < kRoom; ++i)
+      n += std::snprintf(line + n, static_cast<std::size_t>(kRoom - n), "%s%.1f,%.1f,%d", i ? ";" : " opps=",
+                         root.opps[static_cast<std::size_t>(i)].x, root.opps[static_cast<std::size_t>(i)].y,
+                         sc.opp_pos_count[static_cast<std::size_t>(i)]);
     if (n < 0) return;
     n = std::min(n, kRoom - 1);  // snprintf counts what did not fit
     line[n++] = '\n';

@@ -68,7 +68,7 @@ int opponents_reach(const Scene& sc, const ChainConfig& cfg, const PredictState&
     // Too far from the whole path even at the last cycle of interest: skip the per-cycle test.
     const int horizon = std::min(std::max(best - 1, 0), path.steps);
     const int last_budget = std::clamp(horizon + delay - turn, 0, kMaxSteps);
-    const double seg_reach = reach[static_cast<std::size_t>(last_budget)] + catch_control;
+    const double seg_reach = reach[static_cast<std::size_t>(last_budget)] + catch_control + cfg.opponent_reach_per_step * horizon;
     if (q.dist2(seg.closest_point(q)) <= seg_reach * seg_reach) {
       // Squared distances in the per-cycle test: no square root (hypot) per ball position.
       const double r0 = reach[static_cast<std::size_t>(std::clamp(delay - turn, 0, kMaxSteps))] + control;
@@ -77,7 +77,7 @@ int opponents_reach(const Scene& sc, const ChainConfig& cfg, const PredictState&
         const Vec2 b = path.pos[static_cast<std::size_t>(n)];
         const double c = (catcher && in_their_penalty_area(b)) ? catch_control : control;
         const int budget = std::clamp(n + delay - turn, 0, kMaxSteps);
-        const double r = reach[static_cast<std::size_t>(budget)] + c;
+        const double r = reach[static_cast<std::size_t>(budget)] + c + cfg.opponent_reach_per_step * n;
         if (q.dist2(b) <= r * r) {
           best = n;
           break;
@@ -87,9 +87,10 @@ int opponents_reach(const Scene& sc, const ChainConfig& cfg, const PredictState&
     if (include_end && best > path.steps) {
       // Only an opponent that beats the current best matters: skip the square root otherwise.
       const int useful = std::clamp(std::min(best, kNever / 2) + delay - 1 - turn, 0, kMaxSteps - turn);
-      const double end_reach = reach[static_cast<std::size_t>(std::max(useful, 0))] + control;
+      const double grown = control + cfg.opponent_reach_per_step * path.steps;
+      const double end_reach = reach[static_cast<std::size_t>(std::max(useful, 0))] + grown;
       if (q.dist2(end) <= end_reach * end_reach) {
-        const int k = steps_to_cover(sc, t, fast_dist(q, end) - control, turn);
+        const int k = steps_to_cover(sc, t, fast_dist(q, end) - grown, turn);
         if (k < kNever) best = std::min(best, std::max(k - delay, path.steps));
       }
     }

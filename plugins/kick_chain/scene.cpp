@@ -76,6 +76,7 @@ bool build_scene(const WorldView& w, const ChainConfig& cfg, Scene& sc, PredictS
     const int t = type_index(gp, p.type_id);
     sc.opp_type[i] = t;
     sc.opp_goalie[i] = p.goalie;
+    sc.opp_pos_count[i] = p.pos_count;
     sc.opp_stale_bonus[i] = std::min(p.pos_count, cfg.opponent_stale_cap) * cfg.opponent_reach_per_count;
     root.opps[i] = p.pos;
     used[static_cast<std::size_t>(t)] = true;

@@ -3,6 +3,8 @@
 
 #include <random>
 
+#include <fullback/kick_chain/reach_model.h>
+
 #include "chain_test_util.h"
 
 namespace {
@@ -146,6 +148,29 @@ TEST(ChainSearch, RiskNearOurGoalCostsMoreThanTheSameRiskUpfield) {
   // The ball at (-44.4, 0), lost half way to (-44.4, 4): at (-44.4, 2), 8.3 m from our goal.
   const double closeness = 1.0 - std::hypot(-44.4 + 52.5, 2.0) / 35.0;
   EXPECT_NEAR(risk_cost({-45, 0}, gain), plain * (1.0 + 3.0 * closeness), 1e-6);
+}
+
+// opponent_reach_per_step: an opponent 2 m beyond his reach of a long pass's 20th position
+// cuts it out once every cycle of the ball's travel lends him 0.2 m more.
+TEST(ChainSearch, ReachPerStepLetsAnOpponentJustOutOfReachCutOutALongPass) {
+  const auto reaches = [](double per_step) {
+    const std::string toml = "opponent_reach_per_step = " + std::to_string(per_step);
+    const ChainConfig cfg = chain_test::config(toml);
+    // Find his type's reach first, then place him.
+    ChainPlanner probe(cfg);
+    EXPECT_TRUE(probe.plan(Scenario{}.self(6, {0, 0}, 0.0).ball({0.6, 0}).opponent(4, {0, 30}).view()));
+    const Scene& ps = probe.scene();
+    BallPath path;
+    fill_kick_path(ps, {0.6, 0}, {2.0, 0}, 20, path);
+    const Vec2 end = path.pos[20];
+    const double control = ps.kickable[0] + cfg.opponent_dist_bonus;
+    const Vec2 opp = end + Vec2{0, ps.reach[0][19] + control + 2.0};
+    ChainPlanner planner(cfg);
+    EXPECT_TRUE(planner.plan(Scenario{}.self(6, {0, 0}, 0.0).ball({0.6, 0}).opponent(4, opp).view()));
+    return opponents_reach(planner.scene(), cfg, planner.root(), path, 0, false, 0);
+  };
+  EXPECT_GT(reaches(0.0), 20);
+  EXPECT_LE(reaches(0.2), 20);
 }
 
 TEST(ChainSearch, RandomScenesNeverExceedTheBudgetAndAlwaysDecide) {

@@ -79,6 +79,7 @@ struct Samples {
   NUM(opponent_turn_steps, int, 1, 0, 5, "cycles an opponent loses before dashing") \
   NUM(receiver_turn_steps, int, 1, 0, 5, "cycles a receiver loses before dashing") \
   NUM(opponent_stale_cap, int, 5, 0, 50, "... counting at most this many cycles") \
+  NUM(opponent_reach_per_step, double, 0.0, 0.0, 1.0, "+ m of reach per cycle the ball travels (their anticipation, players we do not know of)") \
   NUM(mate_max_pos_count, int, 5, 0, 1000, "teammates seen longer ago are not passed to") \
   FLAG(pass_to_goalie, false, "passes to our goalie are generated (he may not catch a teammate's pass; under pressure his clearance is the first touch of their attack)") \
   NUM(risk_steepness, double, 0.8, 0.01, 10.0, "success = 1 - exp(-steepness * step margin)") \

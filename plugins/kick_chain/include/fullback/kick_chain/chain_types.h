@@ -56,6 +56,7 @@ struct Scene {
   std::array<bool, kMaxMates> mate_usable{};  ///< seen recently enough to pass to
   std::array<int, kMaxOpps> opp_type{};
   std::array<bool, kMaxOpps> opp_goalie{};
+  std::array<int, kMaxOpps> opp_pos_count{};       ///< cycles since each was seen
   std::array<double, kMaxOpps> opp_stale_bonus{};  ///< extra reach of opponents not seen lately
   /// reach[t][k]: metres a player of scene type t covers from rest in k cycles of full dashes.
   std::array<std::array<double, kMaxSteps + 1>, kMaxSceneTypes> reach{};
