@@ -7,6 +7,7 @@ true place when the pass was decided against what the holder's world model had t
   unknown    no opponent of the holder's scene within --near m of the interceptor
   stale      the nearest one was last seen --stale cycles ago or more
   known      seen lately: the reach model (or the kick) misjudged it
+  contest    one of theirs kicked the ball in the same cycle as the pass (and won it)
 
 and the kick's error: the ball's real direction against the planned target's.
 
@@ -104,8 +105,19 @@ def main():
         if not dec or 'pass' not in dec[0] and dec[0] != 'cross':
             continue
         passes += 1
-        nxt = seq[i + 1]
-        if nxt[1] == side:
+        # Who has it next: the first later cycle in which one side alone kicks (a same-cycle
+        # kick by both is a contest, decided by the touch after it).
+        contested = any(c == cyc and t != side for c, t, _ in seq[i + 1:i + 12])
+        nxt = None
+        for j in range(i + 1, len(seq)):
+            c = seq[j][0]
+            if c == cyc:
+                continue
+            sides = {t for cc, t, _ in seq[j:j + 23] if cc == c}
+            if len(sides) == 1:
+                nxt = seq[j]
+                break
+        if nxt is None or nxt[1] == side:
             continue
         desc, tgt, opps = dec
         ball_then = shows[cyc - 1][0]
@@ -114,6 +126,8 @@ def main():
         near = min(opps, key=lambda o: math.dist(o[:2], true), default=None)
         d = math.dist(near[:2], true) if near else 1e9
         kind = 'unknown' if d > a.near else ('stale' if near[2] >= a.stale else 'known')
+        if contested:
+            kind = 'contest'  # their player kicked it in the same cycle
         kinds[kind] += 1
         # Kick error: the ball's direction over the next cycle against the target's.
         b0, b1 = shows[cyc - 1][0], shows.get(cyc + 1, shows[cyc])[0]
@@ -127,7 +141,7 @@ def main():
                   f' (nearest {d:4.1f} m, seen {near[2] if near else -1} ago); kick off by {err:+5.1f} deg')
     lost = sum(kinds.values())
     print(f'{a.team} ({side}): {passes} passes decided, {lost} cut out')
-    for k in ('unknown', 'stale', 'known'):
+    for k in ('contest', 'unknown', 'stale', 'known'):
         print(f'  {k:8s} {kinds[k]:3d}  ({100.0 * kinds[k] / max(lost, 1):.0f}%)')
     if errors:
         errors.sort()

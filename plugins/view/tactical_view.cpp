@@ -120,6 +120,13 @@ class TacticalView final : public ViewBehaviour {
       const double rate = skills::kick_power_rate(sp, w.self_type(), rel);
       const Vec2 vel = skills::ball_velocity_after_kick(sp, ball.vel, Vec2::polar(k->power * rate, me.body + k->dir));
       const Vec2 where = skills::inertia_point(ball.pos, vel, kick_look_cycles_, sp.ball_decay);
+      // A kick that keeps the ball at the feet (holding it, a short dribble touch) leaves it
+      // within the visible distance, sensed whatever the face: scan. Following it pinned a
+      // holder's face on his ball for tens of cycles while their players closed in unseen.
+      if (feel_ball_ && where.dist(self_next) < sp.visible_distance - 0.5) {
+        d.face_dir = best_scan(half, lo, hi);
+        return d;
+      }
       d.face_dir = keep_in_view((where - self_next).dir_deg(), half, lo, hi);
       return d;
     }

@@ -99,6 +99,22 @@ TEST(TacticalView, LooksWhereOurKickSendsTheBall) {
   EXPECT_LT(angle_diff_deg(plain.face_dir, 0.0), 45.0);  // ball at the feet: tracked
 }
 
+// A kick that keeps the ball at the feet (holding it) needs no following: the ball is sensed
+// anyway, so the holder scans. Near the touchline, facing it, that is the pitch side.
+TEST(TacticalView, HoldingKickScansInsteadOfFollowingTheBall) {
+  const testkit::TestContext ctx;
+  auto obj = testkit::create_plugin(plugin(), {}, ctx);
+  auto& view = dynamic_cast<ViewBehaviour&>(*obj);
+  const auto s = Scenario{}.self(9, {8, -31}, -52.5).ball(Vec2{8, -31} + Vec2::polar(0.6, -52.5)).opponent(5, {16, -28});
+  CommandSet hold;
+  hold.body = Kick{5, 0};  // a nudge along the body: the ball stays within a metre or two
+  const ViewDecision v = view.decide(s.view(), hold, nullptr);
+  EXPECT_GT(angle_diff_deg(v.face_dir, -52.5), 45.0) << "face " << v.face_dir << ": looks at the pitch, not at the ball";
+  auto off = testkit::create_plugin(plugin(), testkit::params_for(plugin(), "feel_ball = false"), ctx);
+  const ViewDecision followed = dynamic_cast<ViewBehaviour&>(*off).decide(s.view(), hold, nullptr);
+  EXPECT_LT(angle_diff_deg(followed.face_dir, -52.5), 45.0) << "without feel_ball the kicked ball is followed";
+}
+
 // The kick slot turned the neck towards its planned pass target: the view keeps it.
 TEST(TacticalView, KeepsTheNeckTheKickSlotChose) {
   const testkit::TestContext ctx;
