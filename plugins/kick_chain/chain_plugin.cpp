@@ -69,10 +69,11 @@ class ChainKick final : public KickBehaviour {
     const auto shot = kick_chain::best_shot(planner_.scene(), s.config(), planner_.root(), true);
     char line[1024];
     constexpr int kRoom = static_cast<int>(sizeof line) - 1;  // the newline's place
-    int n = std::snprintf(line, kRoom, "CHAIN t=%d u=%d ball=%.1f,%.1f cat=%d desc=%s tgt=%.1f,%.1f spd=%.2f val=%.1f len=%d shot=%.2f path=",
+    int n = std::snprintf(line, kRoom, "CHAIN t=%d u=%d ball=%.1f,%.1f cat=%d desc=%s tgt=%.1f,%.1f spd=%.2f val=%.1f len=%d shot=%.2f nodes=%d%s path=",
                           w.time(), w.self().unum, w.ball().pos.x, w.ball().pos.y, static_cast<int>(d.category),
                           kick_description_name(d.description).data(), d.target.x, d.target.y, d.first_kick_speed,
-                          s.best_value(), p.length, shot.success);
+                          s.best_value(), p.length, shot.success, s.stats().nodes_evaluated,
+                          s.stats().time_limit_hit ? "(time)" : "");
     for (int i = 0; i < p.length && n >= 0 && n < kRoom; ++i) {
       const auto& a = *p.actions[static_cast<std::size_t>(i)];
       n += std::snprintf(line + n, static_cast<std::size_t>(kRoom - n), "%s%s(%.2f)", i ? "|" : "",

@@ -294,6 +294,30 @@ TEST(TeamTalkPolicy, SaysTheBallItSeesOrThePlayersNearIt) {
   ws.ball.pos_count = 0;
   EXPECT_FALSE(compose_team_message(ws, dash));
 
+  // A teammate has the ball at his feet: tell him who is coming, their players beyond the
+  // visible distance (3 m) he senses anyway; the ball only when none is seen.
+  ws.valid = true;
+  ws.ball.pos_count = 0;
+  for (int i = 0; i < 4; ++i) ws.players[static_cast<std::size_t>(i)].pos_count = 0;
+  ws.players[3].dist_from_ball = 0.6;  // our 2 holds it
+  ws.players[4] = ws.players[0];
+  ws.players[4].unum = 7;
+  ws.players[4].pos = {10, 1};
+  ws.players[4].dist_from_ball = 8;
+  ws.player_count = 5;
+  const auto threat = protocol::decode_team_message(compose_team_message(ws, dash)->view());
+  ASSERT_TRUE(threat);
+  ASSERT_EQ(threat->kind, protocol::TeamMessage::Kind::Players);
+  EXPECT_FALSE(threat->players[0].ours);
+  EXPECT_EQ(threat->players[0].unum, 7) << "their 4 is 1 m from the ball: the holder senses him";
+  ws.players[4].pos_count = 1;  // not seen now: nothing to tell of their players
+  const auto plain = protocol::decode_team_message(compose_team_message(ws, dash)->view());
+  ASSERT_TRUE(plain);
+  EXPECT_EQ(plain->kind, protocol::TeamMessage::Kind::Ball);
+  ws.players[3].dist_from_ball = 1.5;
+  ws.players[4].pos_count = 0;
+  ws.player_count = 4;
+
   // Listen to the teammate nearest the ball.
   ws.valid = true;
   EXPECT_EQ(attention_target(ws), 2);

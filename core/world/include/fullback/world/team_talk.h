@@ -2,6 +2,9 @@
 // Who tells the team what (the default say policy, applied by the player session when the
 // decision itself said nothing). A listener hears one teammate message per cycle, the
 // attentionto target's first (docs/physics.md §11), so:
+//   * a player who sees the ball while a teammate has it at his feet reports their two players
+//     he sees nearest it beyond the visible distance (the holder sees the ball himself and
+//     senses the nearest players; he lacks who is coming);
 //   * a player who sees the ball this cycle says it (position, velocity, his own position);
 //     when he kicks it, the velocity his kick gives it (fullback/world/kick_model.h), so his
 //     listeners know of the kick a cycle before they could see it; not when he tackles or
