@@ -39,9 +39,9 @@ double ChainSearch::steady_clock_ms(void*) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-void ChainSearch::run(const Scene& sc, const PredictState& root) {
+void ChainSearch::run(const Scene& sc, const PredictState& root, double budget_ms) {
   const double start = clock_(clock_context_);
-  const double deadline = start + cfg_.time_budget_ms;
+  const double deadline = start + budget_ms;
   stats_ = SearchStats{};
   heap_.clear();
   const auto by_value = [this](int a, int b) {

@@ -50,6 +50,23 @@ TEST(ChainSearch, TimeBudgetStopsTheSearch) {
   EXPECT_LT(st.nodes_evaluated, 20000);
 }
 
+// In synch mode the wall clock is only a cap (synch_time_budget_ms): the same search that the
+// 0.05 ms budget stops runs to its node budget.
+TEST(ChainSearch, InSynchModeTheNodeBudgetDecides) {
+  ChainPlanner planner(chain_test::config("max_nodes = 300\ntime_budget_ms = 0.05\nsynch_time_budget_ms = 80\nmax_depth = 6"));
+  double now_ms = 0;
+  planner.search().set_clock([](void* t) { return *static_cast<double*>(t) += 0.01; }, &now_ms);
+  Scenario real_time = busy_scene();
+  ASSERT_TRUE(planner.plan(real_time.view()));
+  EXPECT_TRUE(planner.search().stats().time_limit_hit);
+  Scenario synch = busy_scene();
+  synch.game_params().server.synch_mode = true;
+  ASSERT_TRUE(planner.plan(synch.view()));
+  EXPECT_FALSE(planner.search().stats().time_limit_hit);
+  EXPECT_TRUE(planner.search().stats().node_limit_hit);
+  EXPECT_EQ(planner.search().stats().nodes_evaluated, 300);
+}
+
 TEST(ChainSearch, ChainsReachDepthTwoAndMore) {
   ChainPlanner planner(chain_test::config());
   ASSERT_TRUE(planner.plan(busy_scene().view()));

@@ -42,6 +42,7 @@ struct Samples {
   NUM(max_depth, int, 3, 1, 6, "longest chain (actions), 1..6") \
   NUM(max_nodes, int, 500, 1, 20000, "nodes evaluated per decision, 1..20000") \
   NUM(time_budget_ms, double, 5.0, 0.05, 80.0, "wall-clock budget of one search, ms") \
+  NUM(synch_time_budget_ms, double, 40.0, 0.05, 80.0, "... in synch mode (a cap: max_nodes binds, whatever the machine's load)") \
   NUM(direct_pass_max_depth, int, 3, 0, 6, "deepest chain position of direct passes (0: off)") \
   NUM(lead_pass_max_depth, int, 3, 0, 6, "... of lead passes") \
   NUM(through_pass_max_depth, int, 2, 0, 6, "... of through passes") \

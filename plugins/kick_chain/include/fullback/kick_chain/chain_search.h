@@ -35,8 +35,10 @@ class ChainSearch {
  public:
   explicit ChainSearch(const ChainConfig& cfg);
 
-  /// Searches from root. Allocates nothing.
-  void run(const Scene& sc, const PredictState& root);
+  /// Searches from root within time_budget_ms of wall clock. Allocates nothing.
+  void run(const Scene& sc, const PredictState& root) { run(sc, root, cfg_.time_budget_ms); }
+  /// ... within `budget_ms`.
+  void run(const Scene& sc, const PredictState& root, double budget_ms);
 
   /// The clock the time budget is read from, in ms on any fixed origin: `now_ms(context)`.
   /// The steady clock unless a test sets another.
@@ -81,7 +83,10 @@ class ChainPlanner {
   bool plan(const WorldView& w, bool restart_follow_up = false) {
     if (!build_scene(w, search_.config(), scene_, root_)) return false;
     scene_.restart = restart_follow_up || (!w.is_play_on() && w.is_our_set_play());
-    search_.run(scene_, root_);
+    // In synch mode nobody waits on the clock: the node budget decides, so a busy machine does
+    // not make the search (and the team) weaker.
+    const ChainConfig& cfg = search_.config();
+    search_.run(scene_, root_, w.server_params().synch_mode ? cfg.synch_time_budget_ms : cfg.time_budget_ms);
     return true;
   }
   const ChainSearch& search() const { return search_; }
