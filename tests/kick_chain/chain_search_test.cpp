@@ -13,6 +13,20 @@ using namespace fullback;
 using namespace fullback::kick_chain;
 using testkit::Scenario;
 
+// The value of a one-action path to `target` that always works minus the same one working half
+// the time: what the evaluator charges for that risk.
+double risk_price(const Scene& sc, const ChainConfig& cfg, const PredictState& st, Vec2 target) {
+  ChainAction safe, risky;
+  safe.target = risky.target = target;
+  safe.success = 1.0;
+  risky.success = 0.5;
+  ChainPath ps, pr;
+  ps.actions[0] = &safe;
+  pr.actions[0] = &risky;
+  ps.length = pr.length = 1;
+  return evaluate(sc, cfg, st, ps) - evaluate(sc, cfg, st, pr);
+}
+
 // A busy midfield scene: many teammates and opponents, so there is always more to expand.
 Scenario busy_scene() {
   Scenario s = Scenario{}.self(8, {0, 0}, 0.0).ball({0.6, 0});
@@ -129,15 +143,7 @@ TEST(ChainSearch, EvaluatorIsAPureFunctionWithTerminalValues) {
   st.ball = {-52.4, 1.0};
   EXPECT_EQ(evaluate(sc, cfg, st, ChainPath{}), cfg.eval.own_goal);
   // A risky path is worth less than the same state reached safely.
-  st = planner.root();
-  ChainAction safe, risky;
-  safe.success = 1.0;
-  risky.success = 0.5;
-  ChainPath ps, pr;
-  ps.actions[0] = &safe;
-  pr.actions[0] = &risky;
-  ps.length = pr.length = 1;
-  EXPECT_GT(evaluate(sc, cfg, st, ps), evaluate(sc, cfg, st, pr));
+  EXPECT_GT(risk_price(sc, cfg, planner.root(), {}), 0.0);
 }
 
 // eval_risk_near_goal: the same failure probability costs (1 + gain * closeness) times more
@@ -146,17 +152,7 @@ TEST(ChainSearch, RiskNearOurGoalCostsMoreThanTheSameRiskUpfield) {
   const auto risk_cost = [](Vec2 ball, std::string_view toml) {
     ChainPlanner planner(chain_test::config(toml));
     EXPECT_TRUE(planner.plan(Scenario{}.self(4, ball, 0.0).ball(ball + Vec2{0.6, 0}).opponent(9, {0, 30}).view()));
-    const ChainConfig cfg = chain_test::config(toml);
-    ChainAction safe, risky;
-    safe.target = risky.target = ball + Vec2{0.6, 4.0};
-    safe.success = 1.0;
-    risky.success = 0.5;
-    ChainPath ps, pr;
-    ps.actions[0] = &safe;
-    pr.actions[0] = &risky;
-    ps.length = pr.length = 1;
-    const PredictState& st = planner.root();
-    return evaluate(planner.scene(), cfg, st, ps) - evaluate(planner.scene(), cfg, st, pr);
+    return risk_price(planner.scene(), chain_test::config(toml), planner.root(), ball + Vec2{0.6, 4.0});
   };
   const std::string gain = "eval_risk = 40.0\neval_risk_near_goal = 3.0\neval_risk_near_goal_dist = 35.0";
   const double plain = 40.0 * 0.5;
