@@ -1,5 +1,7 @@
 #include <fullback/world/team_talk.h>
 
+#include <limits>
+#include <optional>
 #include <variant>
 
 #include <fullback/world/kick_model.h>
@@ -38,13 +40,15 @@ bool teammate_holds_ball(const WorldState& ws) {
   return false;
 }
 
-/// The two players of `side` seen now nearest the ball, from `min_dist` on (-1: none).
-void nearest_to_ball(const WorldState& ws, Side side, bool any_side, double min_dist, int& first, int& second) {
+/// The two identified players seen now nearest the ball (of `only` when set), from `min_dist`
+/// to `max_dist` from it; -1 for none.
+void nearest_to_ball(const WorldState& ws, std::optional<Side> only, double min_dist, double max_dist, int& first,
+                     int& second) {
   first = second = -1;
   for (int i = 0; i < ws.player_count; ++i) {
     const PlayerInfo& p = ws.players[static_cast<std::size_t>(i)];
-    if (p.pos_count != 0 || !identified(p, ws.self.side) || (!any_side && p.side != side)) continue;
-    if (p.dist_from_ball < min_dist || p.dist_from_ball > kThreatDist) continue;
+    if (p.pos_count != 0 || !identified(p, ws.self.side) || (only && p.side != *only)) continue;
+    if (p.dist_from_ball < min_dist || p.dist_from_ball > max_dist) continue;
     if (first < 0 || p.dist_from_ball < ws.players[static_cast<std::size_t>(first)].dist_from_ball) {
       second = first;
       first = i;
@@ -81,7 +85,7 @@ std::optional<protocol::TeamMessageText> compose_team_message(const WorldState& 
   // holder (tools/pass_losses.py).
   if (ws.ball.pos_count == 0 && !std::holds_alternative<Kick>(decided.body) && teammate_holds_ball(ws) && ws.params) {
     int first = -1, second = -1;
-    nearest_to_ball(ws, opposite(ws.self.side), false, ws.params->server.visible_distance, first, second);
+    nearest_to_ball(ws, opposite(ws.self.side), ws.params->server.visible_distance, kThreatDist, first, second);
     if (auto said = players_message(ws, first, second)) return said;
   }
   protocol::TeamMessage m;
@@ -106,7 +110,7 @@ std::optional<protocol::TeamMessageText> compose_team_message(const WorldState& 
   if (!ws.ball.pos_valid() || nearer_teammates(ws) < 2 || (ws.time + ws.self.unum) % 3 != 0) return std::nullopt;
   // The two identified players seen now that are nearest the ball.
   int first = -1, second = -1;
-  nearest_to_ball(ws, ws.self.side, true, 0.0, first, second);
+  nearest_to_ball(ws, std::nullopt, 0.0, std::numeric_limits<double>::infinity(), first, second);
   return players_message(ws, first, second);
 }
 
