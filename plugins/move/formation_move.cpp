@@ -41,10 +41,14 @@ class FormationMove final : public MoveBehaviour {
       ParamSpec{"capacity_saving", "bool", "true", "scale positioning power down when the stamina capacity will not last the half"},
       ParamSpec{"min_capacity_power", "double", "25", "positioning dash power never drops below this for the capacity"},
       ParamSpec{"offside_clamp", "bool", "true", "keep homes in their half behind the offside line"},
+      ParamSpec{"attack_depth", "double", "-1", "our ball: stand this far (m) behind their offside line when the home is nearer our goal (<0: off)"},
+      ParamSpec{"attack_depth_min_ball_x", "double", "-20", "... once the ball is beyond this x"},
       ParamSpec{"mark", "bool", "true", "their ball: mark the free opponent nearest to the home (goal side)"},
       ParamSpec{"mark_radius", "double", "10", "mark only opponents this close to the home (m)"},
       ParamSpec{"mark_dist", "double", "1.5", "mark point: metres from the opponent, goal side leaning to the ball"},
       ParamSpec{"mark_max_x", "double", "0", "mark only opponents with x below this"},
+      ParamSpec{"set_play_mark_radius", "double", "-1", "their restart: mark opponents this close to the home instead (<0: mark_radius)"},
+      ParamSpec{"set_play_urgent_x", "double", "-52.5", "their restart with the ball below this x: positioning at full power"},
       ParamSpec{"goalie_dist", "double", "3.0", "goalie: metres from the goal centre towards the ball"},
       ParamSpec{"goalie_catch_probability", "double", "0.9", "goalie: catch when at least this likely"},
       ParamSpec{"goalie_save", "bool", "true", "goalie: a ball on its way into our goal is met at the first point of its path he can reach"},
@@ -71,10 +75,14 @@ class FormationMove final : public MoveBehaviour {
         capacity_saving_(p.get<bool>("capacity_saving", {.fallback = true})),
         min_capacity_power_(p.get<double>("min_capacity_power", {.min = 0, .max = 100, .fallback = 25})),
         offside_clamp_(p.get<bool>("offside_clamp", {.fallback = true})),
+        attack_depth_(p.get<double>("attack_depth", {.min = -1, .max = 30, .fallback = -1})),
+        attack_depth_min_ball_x_(p.get<double>("attack_depth_min_ball_x", {.min = -52.5, .max = 52.5, .fallback = -20})),
         mark_(p.get<bool>("mark", {.fallback = true})),
         mark_radius_(p.get<double>("mark_radius", {.min = 0, .max = 60, .fallback = 10})),
         mark_dist_(p.get<double>("mark_dist", {.min = 0.5, .max = 10, .fallback = 1.5})),
         mark_max_x_(p.get<double>("mark_max_x", {.min = -52.5, .max = 52.5, .fallback = 0})),
+        set_play_mark_radius_(p.get<double>("set_play_mark_radius", {.min = -1, .max = 60, .fallback = -1})),
+        set_play_urgent_x_(p.get<double>("set_play_urgent_x", {.min = -52.5, .max = 52.5, .fallback = -52.5})),
         goalie_dist_(p.get<double>("goalie_dist", {.min = 0.5, .max = 5.5, .fallback = 3.0})),
         catch_prob_(p.get<double>("goalie_catch_probability", {.min = 0, .max = 1, .fallback = 0.9})),
         save_(p.get<bool>("goalie_save", {.fallback = true})),
@@ -129,6 +137,12 @@ class FormationMove final : public MoveBehaviour {
       if (steps >= 0 && steps < self) return false;
     }
     return true;
+  }
+
+  /// We get to the ball first.
+  bool our_ball() const {
+    const int theirs = table_.their_steps(), ours = table_.our_steps();
+    return ours >= 0 && (theirs < 0 || ours <= theirs);
   }
 
   /// Not hopelessly late: an opponent much faster gets blocked rather than chased.
@@ -239,6 +253,10 @@ class FormationMove final : public MoveBehaviour {
       focus = table_.ball_pos_at(step);
     }
     Vec2 home = formations_.of(sit).position(w.self().unum, focus);
+    if (attack_depth_ >= 0.0 && w.is_play_on() && our_ball() && focus.x > attack_depth_min_ball_x_ &&
+        ws.offside_line_count < kNeverSeen)
+      // Depth: a receiver on their line gives the holder through balls into the space behind it.
+      home.x = std::max(home.x, ws.offside_line_x - attack_depth_);
     if (offside_clamp_ && ws.offside_line_count < kNeverSeen && home.x > 0 && home.x > ws.offside_line_x - 0.5)
       home.x = std::max(ws.offside_line_x - 0.5, 0.0);
     bool urgent = false;
@@ -251,7 +269,9 @@ class FormationMove final : public MoveBehaviour {
       const double keep = w.server_params().offside_kick_margin + 0.5;
       if (home.dist(ball_pos) < keep) home = ball_pos + (home - ball_pos == Vec2{} ? Vec2{-1, 0} : home - ball_pos).with_length(keep);
     }
-    urgent = urgent || ball_pos.x < urgent_x_;
+    // Their restart near our goal: they take their time to place runners behind our line (no
+    // offside from a kick-in), so we get back at full speed too.
+    urgent = urgent || ball_pos.x < urgent_x_ || (w.is_their_set_play() && ball_pos.x < set_play_urgent_x_);
     const ServerParams& sp = w.server_params();
     double power = formation::positioning_dash_power(power_, low_power_, w.self().stamina, low_stamina_ * sp.stamina_max, urgent);
     if (capacity_saving_ && !urgent) {
@@ -275,7 +295,7 @@ class FormationMove final : public MoveBehaviour {
     const WorldState& ws = w.state();
     const int holder = w.is_play_on() ? table_.first_opponent().index : -1;
     const PlayerInfo* best = nullptr;
-    double best_d = mark_radius_;
+    double best_d = w.is_their_set_play() && set_play_mark_radius_ >= 0.0 ? set_play_mark_radius_ : mark_radius_;
     for (int i = 0; i < ws.player_count && i < kMaxPlayers; ++i) {
       const PlayerInfo& o = ws.players[static_cast<std::size_t>(i)];
       if (o.side == Side::Neutral || o.side == w.our_side() || o.goalie || i == holder || o.pos_count > 10) continue;
@@ -321,8 +341,10 @@ class FormationMove final : public MoveBehaviour {
   bool capacity_saving_;
   double min_capacity_power_;
   bool offside_clamp_;
+  double attack_depth_, attack_depth_min_ball_x_;
   bool mark_;
   double mark_radius_, mark_dist_, mark_max_x_;
+  double set_play_mark_radius_, set_play_urgent_x_;
   double goalie_dist_, catch_prob_;
   bool save_;
   double save_min_speed_;

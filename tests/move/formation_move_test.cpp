@@ -255,6 +255,66 @@ TEST(FormationMove, FarFromTheBallSmallHomeShiftsAreIgnored) {
   EXPECT_DOUBLE_EQ(formation::home_tolerance(1.0, 0.07, 3.5, 100.0), 3.5);
 }
 
+TEST(FormationMove, OurBallTheForwardRunsToTheirOffsideLine) {
+  // Teammate 7 has the ball at the centre spot; their last two defenders stand at x = 19 and 20
+  // (the world model's offside line is set by hand: scenarios do not derive it).
+  // Centre forward 10 stands at its home (x = 9 for this ball): it stays. With attack_depth it
+  // runs to 1 m behind their line, and stops there (never offside). Their ball: it stays home.
+  const auto set = formation::FormationSet::load_file(kFile);
+  const Vec2 home = set.of(formation::Situation::PlayOn).position(10, {0, 0});
+  auto ours = Scenario{}.self(10, home, 0.0).ball({0, 0}).teammate(7, {-0.3, 0}).opponent(4, {20, 2}).opponent(3, {19, -6})
+                  .opponent(1, {50, 0}, true);
+  const auto line_at_20 = [](Scenario& s) {
+    s.raw_state().offside_line_x = 20.0;
+    s.raw_state().offside_line_count = 0;
+  };
+  line_at_20(ours);
+  EXPECT_FALSE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params(), ours).commands.body));
+  const auto d = testkit::run_decision(plugin(), params("attack_depth = 1.0"), ours);
+  const auto* dash = std::get_if<Dash>(&d.commands.body);
+  ASSERT_NE(dash, nullptr) << "runs forward to their line";
+  EXPECT_LT(angle_diff_deg(dash_heading(ours, *dash), 0.0), 20.0);
+  auto there = Scenario{}.self(10, {18.6, home.y}, 0.0).ball({0, 0}).teammate(7, {-0.3, 0}).opponent(4, {20, 2})
+                   .opponent(3, {19, -6}).opponent(1, {50, 0}, true);
+  line_at_20(there);
+  EXPECT_FALSE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params("attack_depth = 1.0"), there).commands.body));
+  auto theirs = Scenario{}.self(10, home, 0.0).ball({0, 0}).opponent(8, {-0.3, 0}).opponent(4, {20, 2}).opponent(3, {19, -6})
+                    .opponent(1, {50, 0}, true).teammate(7, {-8, 0});
+  line_at_20(theirs);
+  EXPECT_FALSE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params("attack_depth = 1.0"), theirs).commands.body));
+}
+
+TEST(FormationMove, TheirKickInNearOurGoalGetsUsBackAtFullSpeedAndMarksRunnersFurtherOut) {
+  // Their kick-in at (-24.6, 34), late in the half with little stamina capacity left: back 5 is
+  // 10 m upfield of its home, facing it. Saving capacity it walks back; with set_play_urgent_x it runs.
+  const auto set = formation::FormationSet::load_file(kFile);
+  const Vec2 ball{-24.6, 34};
+  const Vec2 home = set.of(formation::Situation::TheirSetPlay).position(5, ball);
+  const Vec2 self = home + Vec2{10, 0};
+  auto s = Scenario{}.self(5, self, 180.0).ball(ball).play_mode(PlayMode::KickIn_r).opponent(7, {-24, 33}).time(2500);
+  s.self_info().stamina_capacity = 10000;
+  const auto d_slow = testkit::run_decision(plugin(), params(), s);
+  const auto* slow = std::get_if<Dash>(&d_slow.commands.body);
+  ASSERT_NE(slow, nullptr);
+  EXPECT_LT(slow->power, 50.0);
+  const auto d_fast = testkit::run_decision(plugin(), params("set_play_urgent_x = 0"), s);
+  const auto* fast = std::get_if<Dash>(&d_fast.commands.body);
+  ASSERT_NE(fast, nullptr);
+  EXPECT_GT(fast->power, 90.0);
+  // Their runner 13 m from the home, behind our line: marked only with the set-play radius.
+  const Vec2 runner = home + Vec2{-9, 9};
+  ASSERT_GT(runner.dist(home), 10.0);
+  auto r = Scenario{}.self(5, home, 180.0).ball(ball).play_mode(PlayMode::KickIn_r).opponent(7, {-24, 33}).opponent(9, runner);
+  EXPECT_FALSE(std::holds_alternative<Dash>(testkit::run_decision(plugin(), params(), r).commands.body)) << "stays home";
+  const auto d = testkit::run_decision(plugin(), params("set_play_mark_radius = 15"), r);
+  const auto* to_runner = std::get_if<Dash>(&d.commands.body);
+  const auto* turn = std::get_if<Turn>(&d.commands.body);
+  EXPECT_TRUE(to_runner || turn) << "goes to mark the runner";
+  if (to_runner) {
+    EXPECT_LT(angle_diff_deg(dash_heading(r, *to_runner), (runner - home).dir_deg()), 30.0);
+  }
+}
+
 TEST(FormationMove, MovesToKickOffPositionInOwnHalf) {
   const auto s = Scenario{}.self(10, {20, 5}).ball({0, 0}).play_mode(PlayMode::BeforeKickOff);
   const auto d = testkit::run_decision(plugin(), params(), s);
