@@ -31,6 +31,7 @@ class FormationMove final : public MoveBehaviour {
       ParamSpec{"chase_dist", "double", "8.0", "the nearest teammate behind a dribbler presses it from this close (0: off)"},
       ParamSpec{"block_max_x", "double", "10", "block only threats with x below this"},
       ParamSpec{"tackle_probability", "double", "0.8", "tackle while blocking when at least this likely"},
+      ParamSpec{"avoid_foul_x", "double", "-52.5", "with the ball below this x, no tackle the referee may call a foul (in our penalty area: their indirect free kick there)"},
       ParamSpec{"dash_power", "double", "100", "dash power when rested or urgent"},
       ParamSpec{"low_stamina", "double", "0.5", "share of stamina_max below which positioning slows down"},
       ParamSpec{"low_stamina_power", "double", "50", "positioning dash power when the stamina is low"},
@@ -65,6 +66,7 @@ class FormationMove final : public MoveBehaviour {
         chase_dist_(p.get<double>("chase_dist", {.min = 0, .max = 30, .fallback = 8.0})),
         block_max_x_(p.get<double>("block_max_x", {.min = -52.5, .max = 52.5, .fallback = 10})),
         tackle_prob_(p.get<double>("tackle_probability", {.min = 0, .max = 1, .fallback = 0.8})),
+        avoid_foul_x_(p.get<double>("avoid_foul_x", {.min = -52.5, .max = 52.5, .fallback = -52.5})),
         power_(p.get<double>("dash_power", {.min = 0, .max = 100, .fallback = 100})),
         low_stamina_(p.get<double>("low_stamina", {.min = 0, .max = 1, .fallback = 0.5})),
         low_power_(p.get<double>("low_stamina_power", {.min = 0, .max = 100, .fallback = 50})),
@@ -151,6 +153,10 @@ class FormationMove final : public MoveBehaviour {
     return theirs < 0 || table_.self_steps() <= 3 || table_.self_steps() < theirs + intercept_margin_;
   }
 
+  skills::TackleOptions tackle_options(const WorldState& ws) const {
+    return {.min_probability = tackle_prob_, .avoid_foul = ws.ball.pos.x < avoid_foul_x_};
+  }
+
   bool run_intercept(const WorldState& ws, Actions& act) {
     CommandSet tmp;
     skills::intercept(ws, tmp);
@@ -176,7 +182,7 @@ class FormationMove final : public MoveBehaviour {
         const WorldState& ws = w.state();
         CommandSet tmp;
         if (w.self().tackle_probability >= tackle_prob_ && tackle_prob_ > 0 &&
-            skills::tackle(ws, w.their_goal(), {.min_probability = tackle_prob_}, tmp).ok && skills::forward_body(tmp, act))
+            skills::tackle(ws, w.their_goal(), tackle_options(ws), tmp).ok && skills::forward_body(tmp, act))
           return true;
         if (run_intercept(ws, act)) return true;
         if (!go(ws, act, threat, 0.5, power_)) act.turn_to(threat);
@@ -187,7 +193,7 @@ class FormationMove final : public MoveBehaviour {
     const WorldState& ws = w.state();
     if (w.self().tackle_probability >= tackle_prob_ && tackle_prob_ > 0) {
       CommandSet tmp;
-      if (skills::tackle(ws, w.their_goal(), {.min_probability = tackle_prob_}, tmp).ok && skills::forward_body(tmp, act))
+      if (skills::tackle(ws, w.their_goal(), tackle_options(ws), tmp).ok && skills::forward_body(tmp, act))
         return true;
     }
     // Goal-side and close: challenge for the ball rather than wait for the dribbler.
@@ -335,7 +341,7 @@ class FormationMove final : public MoveBehaviour {
   bool intercept_;
   int intercept_margin_;
   bool block_;
-  double block_dist_, press_dist_, chase_dist_, block_max_x_, tackle_prob_;
+  double block_dist_, press_dist_, chase_dist_, block_max_x_, tackle_prob_, avoid_foul_x_;
   double power_, low_stamina_, low_power_, urgent_x_, tolerance_;
   double tolerance_rate_, max_tolerance_;
   bool capacity_saving_;

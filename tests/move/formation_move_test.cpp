@@ -315,6 +315,23 @@ TEST(FormationMove, TheirKickInNearOurGoalGetsUsBackAtFullSpeedAndMarksRunnersFu
   }
 }
 
+TEST(FormationMove, NoTackleThroughTheDribblerInOurPenaltyArea) {
+  // Their 9 has the ball at (-43.6, 0) in our penalty area, standing at (-44.2, 0.1); centre back 3
+  // is right behind him facing the ball (intercepting is off: the block decides). A likely tackle,
+  // but through the dribbler: a foul call gives them an indirect free kick in our area. With
+  // avoid_foul_x it does not tackle there; upfield of it, it does.
+  const auto at = [](double x) {
+    auto s = Scenario{}.self(3, {x - 1.4, 0}, 0.0).ball({x, 0}).opponent(9, {x - 0.6, 0.1}).teammate(2, {x + 3, -10}).teammate(4, {x + 3, 10});
+    s.self_info().tackle_probability = 0.88;  // the world model's (scenarios do not derive it)
+    return s;
+  };
+  EXPECT_TRUE(std::holds_alternative<Tackle>(testkit::run_decision(plugin(), params("intercept = false"), at(-43.6)).commands.body));
+  EXPECT_FALSE(std::holds_alternative<Tackle>(
+      testkit::run_decision(plugin(), params("intercept = false\navoid_foul_x = -36"), at(-43.6)).commands.body));
+  EXPECT_TRUE(std::holds_alternative<Tackle>(
+      testkit::run_decision(plugin(), params("intercept = false\navoid_foul_x = -36"), at(-23.6)).commands.body));
+}
+
 TEST(FormationMove, MovesToKickOffPositionInOwnHalf) {
   const auto s = Scenario{}.self(10, {20, 5}).ball({0, 0}).play_mode(PlayMode::BeforeKickOff);
   const auto d = testkit::run_decision(plugin(), params(), s);

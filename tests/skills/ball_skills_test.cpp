@@ -175,6 +175,30 @@ TEST(Tackle, ChoosesDirectionTowardsTarget) {
   EXPECT_FALSE(cmd.has_body());
 }
 
+TEST(Tackle, AFoulIsPossibleOnlyThroughAnOpponentBetweenUsAndTheBall) {
+  // Self at the origin facing +x, ball 1.6 m ahead; their dribbler at (1.0, 0.1) has it at his feet.
+  Scene s;
+  s.self({0, 0}, 0.0).ball({1.6, 0.0});
+  const int opp = s.opponent({1.0, 0.1});
+  EXPECT_TRUE(tackle_may_be_foul(s.ws));
+  EXPECT_TRUE(plan_tackle(s.ws, Vec2{30, 0}, {.min_probability = 0.0}).ok);
+  EXPECT_FALSE(plan_tackle(s.ws, Vec2{30, 0}, {.min_probability = 0.0, .avoid_foul = true}).ok);
+  // Beside the line to the ball (1 m off it), behind the ball, or behind us: no foul.
+  s.ws.players[opp].pos = {1.2, 1.0};
+  EXPECT_FALSE(tackle_may_be_foul(s.ws));
+  s.ws.players[opp].pos = {2.2, 0.0};
+  EXPECT_FALSE(tackle_may_be_foul(s.ws));
+  s.ws.players[opp].pos = {-0.5, 0.0};
+  s.ball({0.2, 0.0});
+  EXPECT_FALSE(tackle_may_be_foul(s.ws));
+  EXPECT_TRUE(plan_tackle(s.ws, Vec2{30, 0}, {.min_probability = 0.0, .avoid_foul = true}).ok);
+  // A teammate in between is no foul.
+  Scene m;
+  m.self({0, 0}, 0.0).ball({1.6, 0.0});
+  m.teammate({1.0, 0.1});
+  EXPECT_FALSE(tackle_may_be_foul(m.ws));
+}
+
 TEST(GoalieCatch, CatchesOnlyWhenAllowedAndInReach) {
   Scene s;
   s.ws.self.goalie = true;

@@ -1,5 +1,7 @@
 #include <fullback/sdk/skills/tackle.h>
 
+#include <cmath>
+
 #include <fullback/sdk/geom/angle.h>
 #include <fullback/sdk/skills/context.h>
 #include <fullback/sdk/skills/physics.h>
@@ -18,6 +20,27 @@ bool opponent_can_kick(const WorldState& ws) {
 }
 
 }  // namespace
+
+bool tackle_may_be_foul(const WorldState& ws) {
+  if (!usable(ws)) return false;
+  const double bs = ws.params->server.ball_size;
+  const Vec2 to_ball = ws.ball.pos - ws.self.pos;
+  const double ball_dist = to_ball.length();
+  if (ball_dist < 1e-6) return false;
+  const Vec2 dir = to_ball / ball_dist;
+  const double self_size = ws.params->type(ws.self.type_id).player_size;
+  for (int i = 0, n = known_players(ws); i < n; ++i) {
+    const PlayerInfo& p = ws.players[i];
+    if (p.side == ws.self.side || p.side == Side::Neutral || p.pos_count > 1) continue;
+    const PlayerType& t = ws.params->type(p.type_id);
+    if (p.pos.dist(ws.ball.pos) > t.kickable_area(bs)) continue;
+    const Vec2 rel = p.pos - ws.self.pos;
+    const double along = rel.x * dir.x + rel.y * dir.y;
+    const double lateral = std::fabs(rel.x * dir.y - rel.y * dir.x);
+    if (along > 0.0 && rel.length() <= ball_dist && lateral <= t.player_size + self_size) return true;
+  }
+  return false;
+}
 
 double tackle_probability(const WorldState& ws, bool foul) {
   if (!usable(ws)) return 0.0;
@@ -44,7 +67,7 @@ TacklePlan plan_tackle(const WorldState& ws, Vec2 target, const TackleOptions& o
       plan.ball_vel = vel;
     }
   }
-  plan.ok = plan.probability > 0.0 && plan.probability >= opt.min_probability;
+  plan.ok = plan.probability > 0.0 && plan.probability >= opt.min_probability && !(opt.avoid_foul && tackle_may_be_foul(ws));
   return plan;
 }
 

@@ -10,6 +10,7 @@ namespace fullback::skills {
 struct TackleOptions {
   double min_probability = 0.8; ///< do not tackle below this success probability
   bool foul = false;            ///< send (tackle D on): foul exponent when an opponent can kick
+  bool avoid_foul = false;      ///< not when the referee may call it a foul (tackle_may_be_foul)
 };
 
 struct TacklePlan {
@@ -22,6 +23,10 @@ struct TacklePlan {
 /// Success probability of a tackle now; foul: with the foul flag (uses foul_exponent when some
 /// opponent can kick the ball).
 FULLBACK_SDK_API double tackle_probability(const WorldState& ws, bool foul = false);
+/// A tackle now may be called a foul (docs/physics.md §8.3): an opponent who can kick the ball
+/// stands in front of self on the line to the ball, no farther than the ball. (Whether he
+/// dashed lately, the server's last condition, is not known here: assumed.)
+FULLBACK_SDK_API bool tackle_may_be_foul(const WorldState& ws);
 FULLBACK_SDK_API TacklePlan plan_tackle(const WorldState& ws, Vec2 target, const TackleOptions& opt = {});
 /// Plans and writes the Tackle when ok.
 FULLBACK_SDK_API TacklePlan tackle(const WorldState& ws, Vec2 target, const TackleOptions& opt, CommandSet& cmd);
