@@ -115,7 +115,7 @@ class FormationMove final : public MoveBehaviour {
     if (w.is_play_on()) {
       if (intercept_ && self_fastest_teammate(w) && self_in_time() && run_intercept(ws, act)) return;
       if (block_ && defend(w, act)) return;
-    } else if (w.is_our_set_play() && w.self_nearest_to_ball()) {
+    } else if (w.is_our_set_play() && self_takes_restart(w)) {
       // The kicker of our restart walks to the ball; the kick slot takes over once kickable.
       if (go(ws, act, ball_pos, w.self_type().kickable_area() * 0.5, power_)) return;
       act.turn_to(ball_pos);
@@ -145,6 +145,18 @@ class FormationMove final : public MoveBehaviour {
   bool our_ball() const {
     const int theirs = table_.their_steps(), ours = table_.our_steps();
     return ours >= 0 && (theirs < 0 || ours <= theirs);
+  }
+
+  /// Self goes to the ball of our restart: the nearest of us, unless barred as the taker of
+  /// this goal kick (then the nearest of the others).
+  bool self_takes_restart(const WorldView& w) const {
+    if (taker_.self_is_taker(w)) return false;
+    if (w.self_nearest_to_ball()) return true;
+    if (taker_.taker() == 0) return false;
+    const double mine = w.self().pos.dist(w.ball().pos);
+    for (const PlayerInfo& m : w.teammates())
+      if (!taker_.is_taker(m, w) && m.pos.dist(w.ball().pos) < mine) return false;
+    return true;
   }
 
   /// Not hopelessly late: an opponent much faster gets blocked rather than chased.
@@ -223,7 +235,7 @@ class FormationMove final : public MoveBehaviour {
           skills::in_our_penalty_area(table_.self().ball_pos, -1.0) && run_intercept(ws, act))
         return;
     }
-    if (w.is_our_set_play() && w.self_nearest_to_ball() && skills::in_our_penalty_area(ball_pos)) {
+    if (w.is_our_set_play() && self_takes_restart(w) && skills::in_our_penalty_area(ball_pos)) {
       // Our goal kick or free kick from the hands: the goalie takes it.
       if (!go(ws, act, ball_pos, w.self_type().kickable_area() * 0.5, power_)) act.turn_to(ball_pos);
       return;

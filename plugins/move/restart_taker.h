@@ -4,6 +4,8 @@
 // free_kick_fault (the ball goes to them). Every player keeps this itself: the taker is the one
 // of us nearest to the ball in our set play when play turns on; it is forgotten once another
 // player has been within reach of the ball, when play stops, or after `memory` cycles.
+// Our goal kick stays a set play until the ball leaves the penalty area: there the taker is
+// barred from the kick on (the ball moved off its spot) until another player has been at it.
 #include <fullback/sdk/world_view.h>
 
 namespace fullback::formation {
@@ -30,6 +32,8 @@ class RestartTaker {
   int memory_;
   PlayMode last_mode_ = PlayMode::BeforeKickOff;
   int nearest_ = 0;  ///< of us nearest to the ball in our set play (0: unknown)
+  Vec2 spot_;        ///< the ball when our set play began
+  bool kicked_ = false;  ///< our goal kick has been kicked (the ball left its spot)
   int taker_ = 0;
   int since_ = 0;
 };

@@ -352,6 +352,41 @@ TEST(FormationMove, KeepsDistanceAtTheirSetPlay) {
   }
 }
 
+// Our goal kick stays a set play until the ball leaves the penalty area. The back who kicked it
+// short may not run after it (a free_kick_fault gave them a free kick at our penalty area in
+// rcssserver matches): the next teammate goes; once he has been at the ball, the taker is free.
+TEST(FormationMove, GoalKickTakerLeavesTheBallInTheAreaToATeammate) {
+  const testkit::TestContext ctx;
+  auto taker = testkit::create_plugin(plugin(), params(), ctx);
+  auto mate = testkit::create_plugin(plugin(), params(), ctx);
+  const Vec2 spot{-47, 9.16};
+  const auto at_spot4 = Scenario{}.self(4, spot + Vec2{-0.6, 0}, 0.0).ball(spot).teammate(5, {-40, 20}).opponent(9, {-30, 10})
+                            .play_mode(PlayMode::GoalKick_l);
+  const auto at_spot5 = Scenario{}.self(5, {-40, 20}, 0.0).ball(spot).teammate(4, spot + Vec2{-0.6, 0}).opponent(9, {-30, 10})
+                            .play_mode(PlayMode::GoalKick_l);
+  testkit::decide_once(*taker, at_spot4);
+  testkit::decide_once(*mate, at_spot5);
+  // 4 kicked: the ball lies 1.8 m from him, still in the area and still goal_kick_l.
+  const Vec2 ball = spot + Vec2{-1.2, 0.3};
+  const Vec2 p4 = spot + Vec2{-3.0, 0.3};
+  const auto kicked4 = Scenario{}.self(4, p4, 0.0).ball(ball).teammate(5, {-40, 20}).opponent(9, {-30, 10})
+                           .play_mode(PlayMode::GoalKick_l).time(1);
+  const auto kicked5 = Scenario{}.self(5, {-40, 20}, (ball - Vec2{-40, 20}).dir_deg()).ball(ball).teammate(4, p4)
+                           .opponent(9, {-30, 10}).play_mode(PlayMode::GoalKick_l).time(1);
+  const auto fresh = testkit::run_decision(plugin(), params(), kicked4);
+  const auto* run = std::get_if<Dash>(&fresh.commands.body);
+  ASSERT_NE(run, nullptr) << "a player who did not take the kick walks to the ball";
+  EXPECT_LT(angle_diff_deg(dash_heading(kicked4, *run), 0.0), 30.0);
+  const auto d4 = testkit::decide_once(*taker, kicked4);
+  const auto* dash4 = std::get_if<Dash>(&d4.commands.body);
+  EXPECT_FALSE(dash4 && dash4->power > 0 && angle_diff_deg(dash_heading(kicked4, *dash4), 0.0) < 30.0)
+      << "the taker runs after his own goal kick";
+  const auto d5 = testkit::decide_once(*mate, kicked5);
+  const auto* dash5 = std::get_if<Dash>(&d5.commands.body);
+  ASSERT_NE(dash5, nullptr) << "the next teammate goes for it";
+  EXPECT_LT(angle_diff_deg(dash_heading(kicked5, *dash5), (ball - Vec2{-40, 20}).dir_deg()), 30.0);
+}
+
 // After our restart kick the taker may not touch the ball again (after a dash) before another
 // player has (free_kick_fault): the taker leaves the slow ball, the next teammate goes for it.
 TEST(FormationMove, RestartTakerLeavesItsOwnKickToATeammate) {
