@@ -11,6 +11,7 @@
 
 #include "formation.h"
 #include "move_tactics.h"
+#include "last_toucher.h"
 #include "restart_taker.h"
 
 namespace {
@@ -52,6 +53,7 @@ class FormationMove final : public MoveBehaviour {
       ParamSpec{"set_play_urgent_x", "double", "-52.5", "their restart with the ball below this x: positioning at full power"},
       ParamSpec{"goalie_dist", "double", "3.0", "goalie: metres from the goal centre towards the ball"},
       ParamSpec{"goalie_catch_probability", "double", "0.9", "goalie: catch when at least this likely"},
+      ParamSpec{"goalie_no_back_pass", "bool", "true", "goalie: no catch of a ball a teammate touched last (back pass: their indirect free kick)"},
       ParamSpec{"goalie_save", "bool", "true", "goalie: a ball on its way into our goal is met at the first point of its path he can reach"},
       ParamSpec{"goalie_save_min_speed", "double", "1.0", "goalie: ... when it is at least this fast (m/cycle)"},
   };
@@ -87,6 +89,7 @@ class FormationMove final : public MoveBehaviour {
         set_play_urgent_x_(p.get<double>("set_play_urgent_x", {.min = -52.5, .max = 52.5, .fallback = -52.5})),
         goalie_dist_(p.get<double>("goalie_dist", {.min = 0.5, .max = 5.5, .fallback = 3.0})),
         catch_prob_(p.get<double>("goalie_catch_probability", {.min = 0, .max = 1, .fallback = 0.9})),
+        no_back_pass_(p.get<bool>("goalie_no_back_pass", {.fallback = true})),
         save_(p.get<bool>("goalie_save", {.fallback = true})),
         save_min_speed_(p.get<double>("goalie_save_min_speed", {.min = 0, .max = 3, .fallback = 1.0})) {}
 
@@ -94,6 +97,7 @@ class FormationMove final : public MoveBehaviour {
     const WorldState& ws = w.state();
     if (!skills::usable(ws)) return;
     taker_.update(w);
+    last_toucher_.update(w);
     const Situation sit = formation::situation_of(w.play_mode(), w.our_side());
     const BallInfo& ball = w.ball();
     const Vec2 ball_pos = ball.pos_valid() ? ball.pos : Vec2{};
@@ -227,7 +231,9 @@ class FormationMove final : public MoveBehaviour {
     const WorldState& ws = w.state();
     if (w.is_play_on() || w.is_penalty_mode()) {
       CommandSet tmp;
-      if (skills::goalie_catch(ws, {.min_probability = catch_prob_}, tmp).ok && skills::forward_body(tmp, act)) return;
+      if (!(no_back_pass_ && last_toucher_.ours(w)) && skills::goalie_catch(ws, {.min_probability = catch_prob_}, tmp).ok &&
+          skills::forward_body(tmp, act))
+        return;
       if (save_ && w.is_play_on() && save(w, act)) return;
       const int self = table_.self_steps();
       const int theirs = table_.their_steps();
@@ -350,6 +356,7 @@ class FormationMove final : public MoveBehaviour {
   formation::Spots spots_;
   skills::InterceptTable table_;
   formation::RestartTaker taker_;
+  formation::LastToucher last_toucher_;
   bool intercept_;
   int intercept_margin_;
   bool block_;
@@ -364,6 +371,7 @@ class FormationMove final : public MoveBehaviour {
   double mark_radius_, mark_dist_, mark_max_x_;
   double set_play_mark_radius_, set_play_urgent_x_;
   double goalie_dist_, catch_prob_;
+  bool no_back_pass_;
   bool save_;
   double save_min_speed_;
 };

@@ -141,6 +141,27 @@ TEST(FormationMove, GoalieCatchesACatchableBall) {
   EXPECT_LT(std::fabs(c->dir), 20.0);
 }
 
+TEST(FormationMove, GoalieDoesNotCatchABallATeammateTouchedLast) {
+  // Back 3 played the ball back to the goalie from (-40, 0): catching it is a back pass (their
+  // indirect free kick in our goal area). Once one of theirs has touched it since, he catches.
+  const testkit::TestContext ctx;
+  auto goalie = testkit::create_plugin(plugin(), params(), ctx);
+  const auto passed = Scenario{}.self(1, {-48, 0}, 0.0).goalie().ball({-40.5, 0}, {-1.6, 0}).teammate(3, {-40, 0})
+                          .opponent(9, {-30, 0}).time(10);
+  testkit::decide_once(*goalie, passed);
+  const auto arrives = Scenario{}.self(1, {-48, 0}, 0.0).goalie().ball({-47.2, 0.1}, {-0.6, 0}).teammate(3, {-41, 0})
+                           .opponent(9, {-38, 0}).time(11);
+  EXPECT_FALSE(std::holds_alternative<Catch>(testkit::decide_once(*goalie, arrives).commands.body));
+  EXPECT_TRUE(std::holds_alternative<Catch>(
+      testkit::run_decision(plugin(), params("goalie_no_back_pass = false"), arrives).commands.body));
+  const auto touched = Scenario{}.self(1, {-48, 0}, 0.0).goalie().ball({-44, 0.1}, {-1.0, 0}).teammate(3, {-41, 0})
+                           .opponent(9, {-43.6, 0.4}).time(12);
+  testkit::decide_once(*goalie, touched);
+  const auto again = Scenario{}.self(1, {-48, 0}, 0.0).goalie().ball({-47.2, 0.1}, {-0.6, 0}).teammate(3, {-41, 0})
+                         .opponent(9, {-44, 0}).time(13);
+  EXPECT_TRUE(std::holds_alternative<Catch>(testkit::decide_once(*goalie, again).commands.body));
+}
+
 TEST(FormationMove, GoalieStandsBetweenBallAndGoal) {
   const Vec2 ball{-30, -15}, goal{-52.5, 0};
   const Vec2 spot = formation::goalie_point(ball, goal, 3.0, 6.5);
