@@ -16,6 +16,7 @@ double evaluate(const Scene& sc, const ChainConfig& cfg, const PredictState& s, 
   const ChainAction* last = path.last();
   const bool shoots = last && last->kind == ActionKind::Shoot;
   double risk = 0.0;
+  int holds = 0;
   Vec2 from = sc.root_ball;
   const Vec2 our_goal{-52.5, 0.0};
   for (int i = 0; i < path.length - (shoots ? 1 : 0); ++i) {
@@ -26,9 +27,12 @@ double evaluate(const Scene& sc, const ChainConfig& cfg, const PredictState& s, 
       weight += w.risk_near_goal * std::max(0.0, 1.0 - d / w.risk_near_goal_dist);
     }
     risk += (1.0 - a.success) * weight;
+    if (a.kind == ActionKind::Hold) ++holds;
     from = a.target;
   }
-  if (shoots) return w.shoot * last->success - w.risk * risk - w.time * s.time;
+  // Holding costs more than its cycles: their block gets organised while we wait.
+  const double waiting = w.hold * holds;
+  if (shoots) return w.shoot * last->success - w.risk * risk - w.time * s.time - waiting;
   const Vec2 ball = s.ball;
   if (ball.x <= -52.5 + 1.0 && std::fabs(ball.y) < sc.goal_half_width + 1.0) return w.own_goal;
   if (std::fabs(ball.x) > 52.5 || std::fabs(ball.y) > 34.0) return w.out_of_pitch;
@@ -44,7 +48,7 @@ double evaluate(const Scene& sc, const ChainConfig& cfg, const PredictState& s, 
       if (d < r) v -= w.pressure * (1.0 - d / r);
     }
   }
-  return v - w.risk * risk - w.time * s.time;
+  return v - w.risk * risk - w.time * s.time - waiting;
 }
 
 }  // namespace fullback::kick_chain

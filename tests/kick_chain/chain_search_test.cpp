@@ -186,6 +186,22 @@ TEST(ChainSearch, ReachPerStepLetsAnOpponentJustOutOfReachCutOutALongPass) {
   EXPECT_LE(reaches(0.2), 20);
 }
 
+// eval_hold: a forward on the touchline with their players around him at 6-9 m holds the ball
+// (its risk is nil, any pass or dribble risks it); each hold of a path costing more, he plays on.
+TEST(ChainSearch, AHoldCostMakesAStalledHolderPlayOn) {
+  const auto first = [](std::string_view toml) {
+    ChainPlanner planner(chain_test::config(toml));
+    const Scenario s = Scenario{}.self(9, {15.3, -32.4}, 0.0).ball({15.9, -32.4}).teammate(6, {4, -22}).teammate(10, {18, -12})
+                           .opponent(2, {14.5, -24.0}).opponent(3, {22.8, -19.5}).opponent(4, {22.0, -27.9})
+                           .opponent(5, {20.4, -5.6}).opponent(1, {50.5, -4.7}, true);
+    EXPECT_TRUE(planner.plan(s.view()));
+    const ChainAction* a = planner.search().first_action();
+    return a ? a->kind : ActionKind::Shoot;
+  };
+  EXPECT_EQ(first("eval_hold = 0.0"), ActionKind::Hold);
+  EXPECT_NE(first("eval_hold = 20.0"), ActionKind::Hold);
+}
+
 TEST(ChainSearch, RandomScenesNeverExceedTheBudgetAndAlwaysDecide) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> ux(-45, 45), uy(-30, 30);

@@ -103,6 +103,7 @@ struct Samples {
   NUM(pressure, double, 8.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per opponent near the ball (scaled)") \
   NUM(pressure_radius, double, 4.0, 0.1, 20.0, "evaluator: pressure radius, m") \
   NUM(time, double, 0.2, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per cycle of the chain") \
+  NUM(hold, double, 0.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per hold of the path (their block gets organised while we wait)") \
   NUM(out_of_pitch, double, -1000.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: terminal value, ball out of the pitch") \
   NUM(own_goal, double, -10000.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: terminal value, ball in our goal area")
 
