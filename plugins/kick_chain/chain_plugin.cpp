@@ -22,17 +22,23 @@ class ChainKick final : public KickBehaviour {
   ChainKick(const PluginContext&, const Params& p) : planner_(kick_chain::ChainConfig::from_params(p)) {}
 
   KickDecision decide(const WorldView& w, Actions& act) override {
-    // Kicks right after our restart kick (no dash in between) still count as the restart's
-    // (a few cycles of play on at most: a smart kick takes up to three).
-    const bool follow_up = restart_kicks_ > 0 && restart_kicks_ < 4 && w.time() >= last_time_ && w.time() - last_time_ <= 1;
+    // The taker of our restart touching the ball again after a dash, before another player
+    // has, is a free_kick_fault: while he still has it, he plays it on as a restart (a pass or
+    // a shot, no dribble, no hold). The bar ends when someone else is at the ball, the ball has
+    // been away from him for a while, play stops, or after kTakerMemory cycles.
     const bool restart_now = !w.is_play_on() && w.is_our_set_play();
+    if (restart_now) {
+      taker_since_ = w.time();
+    } else if (taker_since_ >= 0 && (!w.is_play_on() || w.time() < last_time_ || w.time() - last_time_ > kTakerGap ||
+                                     w.time() - taker_since_ > kTakerMemory || someone_else_at_ball(w))) {
+      taker_since_ = -1;
+    }
+    const bool follow_up = !restart_now && taker_since_ >= 0;
     last_time_ = w.time();
     if (!planner_.plan(w, follow_up)) {
-      restart_kicks_ = 0;
       underway_ = Underway{};
       return kick_chain::execute(planner_.scene(), planner_.search().config(), nullptr, w, act);
     }
-    restart_kicks_ = restart_now ? 1 : (follow_up ? restart_kicks_ + 1 : 0);
     const auto& search = planner_.search();
     const kick_chain::ChainAction* first = search.first_action();
     kick_chain::ExecuteHints hints;
@@ -101,10 +107,23 @@ class ChainKick final : public KickBehaviour {
     Vec2 target;
   };
 
+  // Another player within reach of the ball (a little more than kickable: a touch may fall
+  // between two sights).
+  static bool someone_else_at_ball(const WorldView& w) {
+    const Vec2 ball = w.ball().pos;
+    const double ball_size = w.server_params().ball_size;
+    for (const PlayerInfo& p : PlayerRange(w.state(), PlayerRange::Filter::All))
+      if (p.pos_count <= 1 && p.pos.dist(ball) < w.state().params->type(p.type_id).kickable_area(ball_size) + 0.3) return true;
+    return false;
+  }
+
+  static constexpr int kTakerGap = 5;       // cycles without the ball that end the bar
+  static constexpr int kTakerMemory = 50;
+
   kick_chain::ChainPlanner planner_;
   Underway underway_;
   int last_time_ = -10;        // cycle of the last decision
-  int restart_kicks_ = 0;      // consecutive decisions under the restart rules
+  int taker_since_ = -1;       // cycle of our restart kick while self is barred from the ball (-1: not)
   bool trace_ = std::getenv("FULLBACK_CHAIN_TRACE") != nullptr;  // read once, at creation
 };
 

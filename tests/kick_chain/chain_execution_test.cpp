@@ -107,6 +107,25 @@ TEST(ChainExecution, KicksRightAfterOurRestartKickKeepTheRestartRules) {
   EXPECT_EQ(later.kick->category, Cat::Dribble) << later.kick->label();
 }
 
+TEST(ChainExecution, TheRestartTakerStaysBarredWhileNobodyElseHasBeenAtTheBall) {
+  // Small kicks for five cycles after the kick-in, a cycle without the ball, then it is at his
+  // feet again: no one else has touched it, so a dribble would still be a free_kick_fault. With a
+  // teammate at the ball the bar ends (he may have touched it).
+  testkit::TestContext ctx;
+  auto obj = testkit::create_plugin(plugin(), chain_test::params(), ctx);
+  ASSERT_TRUE(testkit::decide_once(*obj, wing_restart(PlayMode::KickIn_l)).kick);
+  for (int t = 201; t <= 205; ++t) ASSERT_TRUE(testkit::decide_once(*obj, wing_restart(PlayMode::PlayOn).time(t)).kick);
+  const auto again = testkit::decide_once(*obj, wing_restart(PlayMode::PlayOn).time(207));
+  ASSERT_TRUE(again.kick);
+  EXPECT_NE(again.kick->category, Cat::Dribble) << again.kick->label();
+  EXPECT_NE(again.kick->category, Cat::Hold) << again.kick->label();
+  const auto mate_there = testkit::decide_once(*obj, wing_restart(PlayMode::PlayOn).time(208).teammate(8, {0.6, -33.3}));
+  ASSERT_TRUE(mate_there.kick);
+  const auto free = testkit::decide_once(*obj, wing_restart(PlayMode::PlayOn).time(209));
+  ASSERT_TRUE(free.kick);
+  EXPECT_EQ(free.kick->category, Cat::Dribble) << free.kick->label();
+}
+
 TEST(ChainExecution, CarryLengthFollowsTheDribblesOfOneDirection) {
   using namespace kick_chain;
   ChainAction a, b, c, p;
