@@ -27,7 +27,7 @@ double evaluate(const Scene& sc, const ChainConfig& cfg, const PredictState& s, 
       weight += w.risk_near_goal * std::max(0.0, 1.0 - d / w.risk_near_goal_dist);
     }
     risk += (1.0 - a.success) * weight;
-    if (a.kind == ActionKind::Hold) ++holds;
+    if (a.kind == ActionKind::Hold && a.target.x > w.hold_min_x) ++holds;
     from = a.target;
   }
   // Holding costs more than its cycles: their block gets organised while we wait.

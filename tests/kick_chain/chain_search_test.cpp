@@ -200,6 +200,8 @@ TEST(ChainSearch, AHoldCostMakesAStalledHolderPlayOn) {
   };
   EXPECT_EQ(first("eval_hold = 0.0"), ActionKind::Hold);
   EXPECT_NE(first("eval_hold = 20.0"), ActionKind::Hold);
+  EXPECT_NE(first("eval_hold = 20.0\neval_hold_min_x = 0.0"), ActionKind::Hold) << "the ball at x = 15.9: beyond 0";
+  EXPECT_EQ(first("eval_hold = 20.0\neval_hold_min_x = 20.0"), ActionKind::Hold) << "nearer our goal than 20: free";
 }
 
 TEST(ChainSearch, RandomScenesNeverExceedTheBudgetAndAlwaysDecide) {

@@ -100,10 +100,11 @@ struct Samples {
   NUM(risk, double, 40.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per unit failure probability of each action") \
   NUM(risk_near_goal, double, 0.0, 0.0, 100.0, "evaluator: the risk penalty grows by this factor for a ball lost at our goal, linearly to nothing at eval_risk_near_goal_dist") \
   NUM(risk_near_goal_dist, double, 35.0, 1.0, 120.0, "evaluator: ... distance from our goal, m") \
-  NUM(pressure, double, 8.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per opponent near the ball (scaled)") \
+  NUM(pressure, double, 2.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per opponent near the ball (scaled)") \
   NUM(pressure_radius, double, 4.0, 0.1, 20.0, "evaluator: pressure radius, m") \
   NUM(time, double, 0.2, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per cycle of the chain") \
   NUM(hold, double, 0.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: penalty per hold of the path (their block gets organised while we wait)") \
+  NUM(hold_min_x, double, -52.5, -52.5, 52.5, "evaluator: ... for holds with the ball beyond this x (a ball lost upfield costs less)") \
   NUM(out_of_pitch, double, -1000.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: terminal value, ball out of the pitch") \
   NUM(own_goal, double, -10000.0, -kEvalWeightMax, kEvalWeightMax, "evaluator: terminal value, ball in our goal area")
 
