@@ -8,3 +8,7 @@ add_test(NAME tools_pass_losses
          COMMAND ${FULLBACK_TOOLS_PYTHON3} -m unittest -v pass_losses_test
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(tools_pass_losses PROPERTIES LABELS python ENVIRONMENT "FULLBACK_TOOLS=${PROJECT_SOURCE_DIR}/tools")
+add_test(NAME tools_restart_faults
+         COMMAND ${FULLBACK_TOOLS_PYTHON3} -m unittest -v restart_faults_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(tools_restart_faults PROPERTIES LABELS python ENVIRONMENT "FULLBACK_TOOLS=${PROJECT_SOURCE_DIR}/tools")
