@@ -110,10 +110,8 @@ class ChainKick final : public KickBehaviour {
   // Another player within reach of the ball (a little more than kickable: a touch may fall
   // between two sights).
   static bool someone_else_at_ball(const WorldView& w) {
-    const Vec2 ball = w.ball().pos;
-    const double ball_size = w.server_params().ball_size;
     for (const PlayerInfo& p : PlayerRange(w.state(), PlayerRange::Filter::All))
-      if (p.pos_count <= 1 && p.pos.dist(ball) < w.state().params->type(p.type_id).kickable_area(ball_size) + 0.3) return true;
+      if (p.pos_count <= 1 && w.at_ball(p, 0.3)) return true;
     return false;
   }
 

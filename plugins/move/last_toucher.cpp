@@ -12,15 +12,13 @@ void LastToucher::update(const WorldView& w) {
     return;
   }
   if (!w.is_play_on() || !w.ball().pos_valid() || w.ball().pos_count > 1) return;
-  const Vec2 ball = w.ball().pos;
-  const double ball_size = w.server_params().ball_size;
   // A little more than the kickable area: a touch may fall between two sights.
   constexpr double kSlack = 0.2;
   // Self is left out: the goalie's own touch neither makes nor clears a back pass.
   bool ours = false, theirs = false;
   for (const PlayerInfo& p : PlayerRange(w.state(), PlayerRange::Filter::All)) {
     if (p.pos_count > 1 || p.side == Side::Neutral) continue;
-    if (p.pos.dist(ball) > w.state().params->type(p.type_id).kickable_area(ball_size) + kSlack) continue;
+    if (!w.at_ball(p, kSlack)) continue;
     (p.side == w.our_side() ? ours : theirs) = true;
   }
   if (ours && theirs) side_ = Side::Neutral;

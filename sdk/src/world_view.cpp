@@ -82,6 +82,10 @@ bool WorldView::self_nearest_to_ball() const {
   return !mate || self_d <= mate_d;
 }
 
+bool WorldView::at_ball(const PlayerInfo& p, double slack) const {
+  return p.pos.dist(s_->ball.pos) <= player_type(p.type_id).kickable_area(server_params().ball_size) + slack;
+}
+
 bool WorldView::is_our_kick_off() const {
   const PlayMode m = s_->play_mode;
   return (m == PlayMode::KickOff_l || m == PlayMode::KickOff_r) && play_mode_side(m) == our_side();

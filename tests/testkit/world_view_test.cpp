@@ -30,6 +30,15 @@ TEST(WorldView, TeammatesOpponentsAndLookups) {
   EXPECT_EQ(n, 2);
 }
 
+TEST(WorldView, AtBallMeansWithinTheKickableAreaPlusSlack) {
+  // Type 0: kickable area 0.3 + 0.085 + 0.7 = 1.085 m.
+  const auto s = Scenario{}.self(6, {0, 0}).ball({10, 0}).teammate(7, {11.0, 0}).opponent(4, {11.2, 0});
+  const WorldView w = s.view();
+  EXPECT_TRUE(w.at_ball(*w.teammate(7)));
+  EXPECT_FALSE(w.at_ball(*w.opponent(4)));
+  EXPECT_TRUE(w.at_ball(*w.opponent(4), 0.2));
+}
+
 TEST(WorldView, SidesFollowSelfOnTheRight) {
   const auto s = Scenario{}.side(Side::Right).self(6, {0, 0}).teammate(7, {1, 1}).opponent(3, {2, 2});
   const WorldView w = s.view();

@@ -5,16 +5,17 @@
 #include <fullback/sdk/geom/angle.h>
 #include <fullback/sdk/skills/context.h>
 #include <fullback/sdk/skills/physics.h>
+#include <fullback/sdk/world_view.h>
 
 namespace fullback::skills {
 namespace {
 
 bool opponent_can_kick(const WorldState& ws) {
-  const double bs = ws.params->server.ball_size;
+  const WorldView w(ws);
   for (int i = 0, n = known_players(ws); i < n; ++i) {
     const PlayerInfo& p = ws.players[i];
     if (p.side == ws.self.side || p.side == Side::Neutral || p.pos_count > 1) continue;
-    if (p.pos.dist(ws.ball.pos) <= ws.params->type(p.type_id).kickable_area(bs)) return true;
+    if (w.at_ball(p)) return true;
   }
   return false;
 }
@@ -23,7 +24,7 @@ bool opponent_can_kick(const WorldState& ws) {
 
 bool tackle_may_be_foul(const WorldState& ws) {
   if (!usable(ws)) return false;
-  const double bs = ws.params->server.ball_size;
+  const WorldView w(ws);
   const Vec2 to_ball = ws.ball.pos - ws.self.pos;
   const double ball_dist = to_ball.length();
   if (ball_dist < 1e-6) return false;
@@ -32,8 +33,8 @@ bool tackle_may_be_foul(const WorldState& ws) {
   for (int i = 0, n = known_players(ws); i < n; ++i) {
     const PlayerInfo& p = ws.players[i];
     if (p.side == ws.self.side || p.side == Side::Neutral || p.pos_count > 1) continue;
+    if (!w.at_ball(p)) continue;
     const PlayerType& t = ws.params->type(p.type_id);
-    if (p.pos.dist(ws.ball.pos) > t.kickable_area(bs)) continue;
     const Vec2 rel = p.pos - ws.self.pos;
     const double along = rel.x * dir.x + rel.y * dir.y;
     const double lateral = std::fabs(rel.x * dir.y - rel.y * dir.x);

@@ -90,6 +90,9 @@ class FULLBACK_SDK_API WorldView {
   const PlayerInfo* nearest_opponent_to(Vec2 p, double* dist = nullptr) const;
   /// True when no known teammate is closer to the ball than self (ties go to self).
   bool self_nearest_to_ball() const;
+  /// `p` stands within his kickable area of the ball, + `slack` m (a touch may fall between
+  /// two sights).
+  bool at_ball(const PlayerInfo& p, double slack = 0.0) const;
 
   PlayMode play_mode() const { return s_->play_mode; }
   bool is_play_on() const { return s_->play_mode == PlayMode::PlayOn; }
